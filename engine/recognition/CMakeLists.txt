@@ -28,6 +28,7 @@ add_library(superion_recognition STATIC
   src/rectify.cpp
   src/scene_io.cpp
   src/seabed.cpp
+  src/slice_candidates.cpp
   src/stage_times.cpp
   src/symmetry.cpp
   src/synthetic_scene.cpp

@@ -40,3 +40,10 @@ target_include_directories(superion_recognition_tests PRIVATE ${PROJECT_SOURCE_D
 target_include_directories(superion_recognition_tests SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
 target_compile_definitions(superion_recognition_tests PRIVATE SUPERION_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(superion_recognition_tests DISCOVERY_TIMEOUT 60)
+
+# The tools end to end: a generated scene and sequence through superion-eval.
+add_test(NAME recognition_eval_smoke
+         COMMAND ${CMAKE_COMMAND} -DDATA_TOOL=$<TARGET_FILE:superion-recognition-data> -DEVAL=$<TARGET_FILE:superion-eval>
+                 -DMODELS=${PROJECT_SOURCE_DIR}/models -DWORK=${CMAKE_CURRENT_BINARY_DIR}/eval_smoke
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/eval_smoke.cmake)
+set_tests_properties(recognition_eval_smoke PROPERTIES TIMEOUT 300)

@@ -51,6 +51,40 @@ TEST(Preprocess, StatisticalFilterRemovesIsolatedOutliers) {
   EXPECT_GT(kept.size(), 9900U);  // the plane stays
 }
 
+TEST(Preprocess, OrganisedCloudsAreFilteredOnTheirPixelGrid) {
+  // A 200 x 150 organised view of a plane 1.5 m away, with 30 pixels thrown 0.4 m towards the camera.
+  InputCloud cloud;
+  cloud.width = 200;
+  cloud.height = 150;
+  for (int v = 0; v < 150; ++v) {
+    for (int u = 0; u < 200; ++u) {
+      const float z = 1.5F;
+      cloud.push_back(pcl::PointXYZ((u - 100) / 525.0F * z, (v - 75) / 525.0F * z, z));
+    }
+  }
+  cloud.width = 200;
+  cloud.height = 150;
+  std::mt19937_64 rng(13);
+  std::vector<std::size_t> thrown;
+  for (int k = 0; k < 30; ++k) {
+    const std::size_t i = static_cast<std::size_t>(rng() % cloud.size());
+    cloud.points[i].x *= 0.7F;
+    cloud.points[i].y *= 0.7F;
+    cloud.points[i].z = 1.1F;
+    thrown.push_back(i);
+  }
+  const auto keep = image_outlier_mask(cloud, 1.0);
+  ASSERT_EQ(keep.size(), cloud.size());
+  for (const std::size_t i : thrown) EXPECT_EQ(keep[i], 0) << i;
+  std::size_t kept = 0;
+  for (const auto k : keep) kept += k;
+  EXPECT_GT(kept, cloud.size() * 95 / 100);  // the plane stays, less the outliers' neighbours
+  const auto out = preprocess(cloud, PreprocessConfig{});
+  ASSERT_TRUE(out) << out.error();
+  for (const auto& p : out.value()) EXPECT_NEAR(p.z(), 1.5F, 0.05F);  // no voxel pulled far by an outlier
+  EXPECT_TRUE(image_outlier_mask(cloud_of({{0, 0, 1}}), 1.0) == std::vector<std::uint8_t>{0});
+}
+
 TEST(Preprocess, ClearErrorsForCloudsThatCannotBeProcessed) {
   const PreprocessConfig config;
   const auto empty = preprocess(InputCloud{}, config);

@@ -93,6 +93,7 @@ struct Common {
   std::filesystem::path config;
   std::string T_robot_sensor;  // 16 numbers, "auto", or empty
   bool json = false;
+  bool print_config = false;
 };
 
 void add_common(CLI::App* cmd, Common& c) {
@@ -102,6 +103,11 @@ void add_common(CLI::App* cmd, Common& c) {
   cmd->add_option("--T-robot-sensor", c.T_robot_sensor,
                   "sensor mount, 16 numbers row-major, or 'auto' to level the cloud's largest plane");
   cmd->add_flag("--json", c.json, "print one JSON object");
+  cmd->add_flag("--print-config", c.print_config, "print the effective configuration (YAML) first");
+}
+
+void print_config_if_asked(const Common& c, const rec::RecognizerConfig& config) {
+  if (c.print_config) std::cout << rec::recognizer_config_yaml(config) << (c.json ? "" : "\n");
 }
 
 superion::Result<std::shared_ptr<const rec::TargetModel>> load_target(const Common& c) {
@@ -179,6 +185,7 @@ int run_single(const SingleOptions& o) {
   }
 
   config.validate();
+  print_config_if_asked(o.common, config);
   const rec::Detector detector(model.value(), config);
   const auto detection = detector.detect(*cloud.value(), config.T_robot_sensor);
   if (!detection) return fail(json, o.scene.string() + ": " + detection.error());
@@ -200,8 +207,11 @@ int run_single(const SingleOptions& o) {
               << ", \"truth\": " << quoted(truth_source) << ", \"within_tolerance\": " << (within ? "true" : "false")
               << ", \"seabed\": {\"found\": " << (d.seabed.found ? "true" : "false")
               << ", \"inlier_fraction\": " << number(d.seabed.inlier_fraction) << ", \"tilt_deg\": " << number(d.seabed.tilt_deg)
-              << ", \"normal_sensor\": [" << number(d.seabed_sensor.normal.x()) << ", " << number(d.seabed_sensor.normal.y())
-              << ", " << number(d.seabed_sensor.normal.z()) << "], \"offset_m\": " << number(d.seabed_sensor.offset_m)
+              << ", \"normal_sensor\": " << (d.seabed.found ? "[" + number(d.seabed_sensor.normal.x()) + ", " +
+                                                       number(d.seabed_sensor.normal.y()) + ", " +
+                                                       number(d.seabed_sensor.normal.z()) + "]"
+                                                 : std::string("null"))
+              << ", \"offset_m\": " << (d.seabed.found ? number(d.seabed_sensor.offset_m) : std::string("null"))
               << "}, \"plane_removed\": " << (d.plane_removed ? "true" : "false") << ", \"passes\": " << d.passes
               << ", \"scene_points\": " << d.scene_points << ", \"slices\": " << d.slices
               << ", \"candidates\": " << d.candidates << ", \"hypotheses\": " << d.hypotheses
@@ -271,6 +281,7 @@ int run_sequence(const SequenceOptions& o) {
       const auto mount = mount_for(o.common.T_robot_sensor, info, *cloud.value());
       if (!mount) return fail(json, mount.error());
       config.T_robot_sensor = mount.value();
+      print_config_if_asked(o.common, config);
       recognizer = std::make_unique<rec::Recognizer>(model.value(), config);
     }
     FrameRecord f;

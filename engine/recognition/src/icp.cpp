@@ -195,10 +195,12 @@ RegistrationResult align_icp(const Points3f& source, const Normals3f& source_nor
     result.iterations = iteration + 1;
     result.num_correspondences = corr.size();
 
-    const double moved = step.translation().norm();
+    // Converged at the final gate when the step moved the points (RMS) and turned them less than
+    // the tolerances. (The step's own translation would include the lever arm of its rotation
+    // about the sensor's origin, metres away.)
     const double turned = Eigen::AngleAxisd(step.rotation()).angle();
     const bool final_gate = max_distance <= config.final_correspondence_distance_m * (1.0 + 1e-9);
-    if (final_gate && moved < config.translation_tolerance_m && turned < rotation_tolerance_rad) {
+    if (final_gate && shift < config.translation_tolerance_m && turned < rotation_tolerance_rad) {
       result.converged = true;
       break;
     }

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <string>
 
 #include "config_check.h"
@@ -23,20 +24,6 @@ void PreprocessConfig::validate() const {
   detail::require_in_range("preprocess.min_points", static_cast<double>(min_points), 1.0, 1e7);
 }
 
-Points3f finite_points_in_range(const InputCloud& cloud, double min_range_m, double max_range_m) {
-  Points3f out;
-  out.reserve(cloud.size());
-  const auto lo2 = static_cast<float>(min_range_m * min_range_m);
-  const auto hi2 = static_cast<float>(max_range_m * max_range_m);
-  for (const auto& p : cloud.points) {
-    if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) continue;
-    const float r2 = p.x * p.x + p.y * p.y + p.z * p.z;
-    if (r2 < lo2 || r2 > hi2) continue;
-    out.emplace_back(p.x, p.y, p.z);
-  }
-  return out;
-}
-
 Points3f finite_points_in_sphere(const InputCloud& cloud, const Eigen::Vector3f& centre_m, float radius_m) {
   Points3f out;
   const float r2 = radius_m * radius_m;
@@ -48,6 +35,51 @@ Points3f finite_points_in_sphere(const InputCloud& cloud, const Eigen::Vector3f&
     if (dx * dx + dy * dy + dz * dz <= r2) out.emplace_back(p.x, p.y, p.z);
   }
   return out;
+}
+
+std::vector<std::uint8_t> image_outlier_mask(const InputCloud& cloud, double stddev_multiplier) {
+  const auto w = static_cast<std::ptrdiff_t>(cloud.width);
+  const auto h = static_cast<std::ptrdiff_t>(cloud.height);
+  std::vector<std::uint8_t> keep(cloud.size(), 0);
+  if (w * h != static_cast<std::ptrdiff_t>(cloud.size()) || w < 3 || h < 3) return keep;
+  const auto finite = [](const pcl::PointXYZ& p) { return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z); };
+  // Mean distance to the finite ones of the 8 pixel neighbours, over the range: the pixel grid
+  // spreads with range, the ratio does not. -1 for a point without any finite neighbour.
+  std::vector<float> statistic(cloud.size(), -1.0F);
+  double sum = 0.0;
+  double sum_sq = 0.0;
+  std::size_t n = 0;
+  for (std::ptrdiff_t v = 0; v < h; ++v) {
+    for (std::ptrdiff_t u = 0; u < w; ++u) {
+      const auto i = static_cast<std::size_t>(v * w + u);
+      const pcl::PointXYZ& p = cloud.points[i];
+      if (!finite(p)) continue;
+      float acc = 0.0F;
+      int count = 0;
+      for (std::ptrdiff_t dv = -1; dv <= 1; ++dv) {
+        for (std::ptrdiff_t du = -1; du <= 1; ++du) {
+          if ((du == 0 && dv == 0) || u + du < 0 || u + du >= w || v + dv < 0 || v + dv >= h) continue;
+          const pcl::PointXYZ& q = cloud.points[static_cast<std::size_t>((v + dv) * w + u + du)];
+          if (!finite(q)) continue;
+          acc += std::sqrt((p.x - q.x) * (p.x - q.x) + (p.y - q.y) * (p.y - q.y) + (p.z - q.z) * (p.z - q.z));
+          ++count;
+        }
+      }
+      const float range = std::sqrt(p.x * p.x + p.y * p.y + p.z * p.z);
+      if (count == 0 || !(range > 0.0F)) continue;
+      const float m = acc / static_cast<float>(count) / range;
+      statistic[i] = m;
+      sum += m;
+      sum_sq += static_cast<double>(m) * m;
+      ++n;
+    }
+  }
+  if (n == 0) return keep;
+  const double mean = sum / static_cast<double>(n);
+  const double stddev = std::sqrt(std::max(0.0, sum_sq / static_cast<double>(n) - mean * mean));
+  const auto limit = static_cast<float>(mean + stddev_multiplier * stddev);
+  for (std::size_t i = 0; i < keep.size(); ++i) keep[i] = statistic[i] >= 0.0F && statistic[i] <= limit ? 1 : 0;
+  return keep;
 }
 
 Points3f remove_statistical_outliers(const Points3f& points, int neighbours, double stddev_multiplier) {
@@ -87,22 +119,25 @@ Result<Points3f> preprocess(const InputCloud& cloud, const PreprocessConfig& con
   s.input_points = cloud.size();
   if (cloud.empty()) return Result<Points3f>::error("the cloud is empty");
 
-  std::size_t finite = 0;
-  for (const auto& p : cloud.points) finite += std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z) ? 1 : 0;
-  s.finite_points = finite;
-  if (finite == 0) return Result<Points3f>::error("the cloud has no finite point (all NaN or infinite)");
-
-  Points3f in_range = finite_points_in_range(cloud, config.min_range_m, config.max_range_m);
-  s.in_range_points = in_range.size();
-  if (in_range.size() < config.min_points) {
-    return Result<Points3f>::error("only " + std::to_string(in_range.size()) + " finite points within " +
+  // An organised cloud: the statistical filter on its pixel grid first, then NaN removal, range
+  // crop and voxel grid in one pass. Otherwise the filter runs on the voxels (k nearest).
+  const bool organised = cloud.height > 1 && static_cast<std::size_t>(cloud.width) * cloud.height == cloud.size();
+  const bool filter_image = organised && config.outlier_neighbours > 0;
+  const std::vector<std::uint8_t> keep =
+      filter_image ? image_outlier_mask(cloud, config.outlier_stddev_multiplier) : std::vector<std::uint8_t>{};
+  double voxel = config.voxel_size_m;
+  CloudCounts counts;
+  Points3f voxels = voxel_downsample(cloud, static_cast<float>(voxel), static_cast<float>(config.min_range_m),
+                                     static_cast<float>(config.max_range_m), &counts, filter_image ? &keep : nullptr);
+  s.finite_points = counts.finite;
+  s.in_range_points = counts.in_range;
+  if (counts.finite == 0) return Result<Points3f>::error("the cloud has no finite point (all NaN or infinite)");
+  if (counts.in_range < config.min_points) {
+    return Result<Points3f>::error("only " + std::to_string(counts.in_range) + " finite points within " +
                                    std::to_string(config.min_range_m) + ".." + std::to_string(config.max_range_m) +
                                    " m (at least " + std::to_string(config.min_points) + " needed)");
   }
-
   // Bounded work whatever the input: a cloud spread over a huge volume gets a coarser grid.
-  double voxel = config.voxel_size_m;
-  Points3f voxels = voxel_downsample(in_range, static_cast<float>(voxel));
   while (voxels.size() > config.max_voxels) {
     // A surface's voxel count falls with the square of the voxel size: aim just under the limit.
     const double ratio = static_cast<double>(voxels.size()) / static_cast<double>(config.max_voxels);
@@ -112,7 +147,9 @@ Result<Points3f> preprocess(const InputCloud& cloud, const PreprocessConfig& con
   s.voxel_size_used_m = voxel;
   s.voxel_points = voxels.size();
 
-  Points3f out = remove_statistical_outliers(voxels, config.outlier_neighbours, config.outlier_stddev_multiplier);
+  Points3f out = filter_image ? std::move(voxels)
+                              : remove_statistical_outliers(voxels, config.outlier_neighbours,
+                                                            config.outlier_stddev_multiplier);
   s.output_points = out.size();
   if (out.size() < config.min_points) {
     return Result<Points3f>::error("only " + std::to_string(out.size()) + " points left after filtering (at least " +

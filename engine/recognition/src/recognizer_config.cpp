@@ -18,7 +18,7 @@ IcpConfig DetectionConfig::default_coarse_icp() {
   c.final_correspondence_distance_m = 0.02;
   c.correspondence_distance_decay = 0.75;
   c.trim_fraction = 0.0;
-  c.point_weight = 0.1;
+  c.point_weight = 0.3;
   c.translation_tolerance_m = 5e-4;
   c.rotation_tolerance_deg = 0.05;
   c.inlier_distance_m = 0.015;
@@ -44,7 +44,7 @@ IcpConfig TrackingConfig::default_tracking_icp() {
   c.final_correspondence_distance_m = 0.015;
   c.correspondence_distance_decay = 0.7;
   c.trim_fraction = 0.0;
-  c.point_weight = 0.1;
+  c.point_weight = 0.0;  // from a nearby prediction nothing slides: pure point-to-plane, the most precise
   c.inlier_distance_m = 0.01;
   return c;
 }
@@ -64,8 +64,11 @@ void DetectionConfig::validate() const {
   detail::require_in_range("detection.max_candidates", static_cast<double>(max_candidates), 1.0, 1000.0);
   detail::require_in_range("detection.yaw_seeds", yaw_seeds, 1, 360);
   detail::require_in_range("detection.coarse_model_points", static_cast<double>(coarse_model_points), 10.0, 1e6);
+  detail::require_in_range("detection.coarse_first_round_iterations", coarse_first_round_iterations, 1, 10000);
+  detail::require_in_range("detection.coarse_survivors", static_cast<double>(coarse_survivors), 1.0, 100000.0);
   detail::require_in_range("detection.fine_model_points", static_cast<double>(fine_model_points), 10.0, 1e7);
   detail::require_in_range("detection.refined_hypotheses", static_cast<double>(refined_hypotheses), 1.0, 100.0);
+  detail::require_in_range("detection.refine_stop_inlier_ratio", refine_stop_inlier_ratio, 0.0, 1.0);
   coarse_icp.validate("detection.coarse_icp");
   fine_icp.validate("detection.fine_icp");
 }
@@ -75,6 +78,8 @@ void TrackingConfig::validate() const {
   detail::require_positive_up_to("tracking.voxel_size_m", voxel_size_m, 1.0);
   detail::require_in_range("tracking.model_points", static_cast<double>(model_points), 10.0, 1e7);
   detail::require_in_range("tracking.min_scene_points", static_cast<double>(min_scene_points), 1.0, 1e7);
+  detail::require_in_range("tracking.revisit_translation_m", revisit_translation_m, 0.0, 10.0);
+  detail::require_in_range("tracking.revisit_rotation_deg", revisit_rotation_deg, 0.0, 180.0);
   icp.validate("tracking.icp");
 }
 
@@ -217,8 +222,11 @@ RecognizerConfig parse_recognizer_config(const std::string& yaml_text, const std
                                 {"max_candidates", number_into(d.max_candidates)},
                                 {"yaw_seeds", number_into(d.yaw_seeds)},
                                 {"coarse_model_points", number_into(d.coarse_model_points)},
+                                {"coarse_first_round_iterations", number_into(d.coarse_first_round_iterations)},
+                                {"coarse_survivors", number_into(d.coarse_survivors)},
                                 {"fine_model_points", number_into(d.fine_model_points)},
                                 {"refined_hypotheses", number_into(d.refined_hypotheses)},
+                                {"refine_stop_inlier_ratio", number_into(d.refine_stop_inlier_ratio)},
                                 {"retry_without_plane_removal", bool_into(d.retry_without_plane_removal)},
                                 {"coarse_icp", icp_into(d.coarse_icp)},
                                 {"fine_icp", icp_into(d.fine_icp)}};
@@ -228,6 +236,8 @@ RecognizerConfig parse_recognizer_config(const std::string& yaml_text, const std
                                 {"voxel_size_m", number_into(t.voxel_size_m)},
                                 {"model_points", number_into(t.model_points)},
                                 {"min_scene_points", number_into(t.min_scene_points)},
+                                {"revisit_translation_m", number_into(t.revisit_translation_m)},
+                                {"revisit_rotation_deg", number_into(t.revisit_rotation_deg)},
                                 {"icp", icp_into(t.icp)}};
           })},
          {"visibility", section([&v] {
@@ -287,7 +297,10 @@ std::string recognizer_config_yaml(const RecognizerConfig& c) {
      << "\n  candidate_merge_factor: " << d.candidate_merge_factor
      << "\n  candidate_cell_factor: " << d.candidate_cell_factor << "\n  max_candidates: " << d.max_candidates
      << "\n  yaw_seeds: " << d.yaw_seeds << "\n  coarse_model_points: " << d.coarse_model_points
+     << "\n  coarse_first_round_iterations: " << d.coarse_first_round_iterations
+     << "\n  coarse_survivors: " << d.coarse_survivors
      << "\n  fine_model_points: " << d.fine_model_points << "\n  refined_hypotheses: " << d.refined_hypotheses
+     << "\n  refine_stop_inlier_ratio: " << d.refine_stop_inlier_ratio
      << "\n  retry_without_plane_removal: " << (d.retry_without_plane_removal ? "true" : "false") << "\n";
   os << "  coarse_icp:\n";
   emit_icp(os, "    ", d.coarse_icp);
@@ -295,7 +308,9 @@ std::string recognizer_config_yaml(const RecognizerConfig& c) {
   emit_icp(os, "    ", d.fine_icp);
   const auto& t = c.tracking;
   os << "tracking:\n  crop_margin_m: " << t.crop_margin_m << "\n  voxel_size_m: " << t.voxel_size_m
-     << "\n  model_points: " << t.model_points << "\n  min_scene_points: " << t.min_scene_points << "\n  icp:\n";
+     << "\n  model_points: " << t.model_points << "\n  min_scene_points: " << t.min_scene_points
+     << "\n  revisit_translation_m: " << t.revisit_translation_m << "\n  revisit_rotation_deg: " << t.revisit_rotation_deg
+     << "\n  icp:\n";
   emit_icp(os, "    ", t.icp);
   const auto& v = c.visibility;
   os << "visibility:\n  max_view_angle_deg: " << v.max_view_angle_deg << "\n  depth_tolerance_m: "

@@ -29,13 +29,17 @@ TrackStep Tracker::track(const InputCloud& cloud_sensor, const Eigen::Isometry3d
     return step;
   }
 
-  // 2. Register the visible part of the model from the prediction, then once more with the part
-  // visible at the new pose.
+  // 2. Register the visible part of the model from the prediction; once more with the part
+  // visible at the new pose when the pose moved enough to change it.
   ModelSubset subset =
       model_subset(model, visible_points(model, T_sensor_model_predicted, config_.visibility, cfg.model_points));
   RegistrationResult r = align_icp(subset.points, subset.normals, target, T_sensor_model_predicted, cfg.icp);
-  subset = model_subset(model, visible_points(model, r.T_target_source, config_.visibility, cfg.model_points));
-  r = align_icp(subset.points, subset.normals, target, r.T_target_source, cfg.icp);
+  const Eigen::Isometry3d moved = T_sensor_model_predicted.inverse() * r.T_target_source;
+  if (moved.translation().norm() > cfg.revisit_translation_m ||
+      Eigen::AngleAxisd(moved.rotation()).angle() > cfg.revisit_rotation_deg * 3.14159265358979323846 / 180.0) {
+    subset = model_subset(model, visible_points(model, r.T_target_source, config_.visibility, cfg.model_points));
+    r = align_icp(subset.points, subset.normals, target, r.T_target_source, cfg.icp);
+  }
   clock.lap("registration");
 
   // 3. Decide.

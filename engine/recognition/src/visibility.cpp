@@ -11,6 +11,7 @@ namespace superion::recognition {
 namespace {
 constexpr double kPi = 3.14159265358979323846;
 constexpr int kMaxBinsPerSide = 512;
+constexpr std::size_t kPrefixPerPoint = 8;  // model points looked at per visible point wanted
 }  // namespace
 
 void VisibilityConfig::validate() const {
@@ -23,13 +24,17 @@ std::vector<int> visible_points(const TargetModel& model, const Eigen::Isometry3
                                 const VisibilityConfig& config, std::size_t max_points) {
   std::vector<int> out;
   const auto& points = model.points();
-  const std::size_t n = points.size();
   if (model.info().surface == ModelSurface::view) {
-    const std::size_t count = std::min(n, max_points);
+    const std::size_t count = std::min(points.size(), max_points);
     out.resize(count);
     for (std::size_t i = 0; i < count; ++i) out[i] = static_cast<int>(i);
     return out;
   }
+
+  // Model points are in random order: a prefix is a uniform subsample. A few visible points need
+  // only a prefix of the model, with bins as coarse as that prefix is sparse.
+  const std::size_t n = std::min(points.size(), std::max<std::size_t>(2000, kPrefixPerPoint * max_points));
+  const double spacing = model.spacing_m() * std::sqrt(static_cast<double>(points.size()) / static_cast<double>(n));
 
   const Eigen::Matrix3f R = T_frame_model.linear().cast<float>();
   const Eigen::Vector3f t = T_frame_model.translation().cast<float>();
@@ -41,7 +46,7 @@ std::vector<int> visible_points(const TargetModel& model, const Eigen::Isometry3
   const Eigen::Vector3f axis = centre / range;
   const Eigen::Vector3f e1 = axis.unitOrthogonal();
   const Eigen::Vector3f e2 = axis.cross(e1);
-  const auto bin = static_cast<float>(config.bin_size_factor * model.spacing_m()) / range;
+  const auto bin = static_cast<float>(config.bin_size_factor * spacing) / range;
   const float half_extent = static_cast<float>(0.5 * model.diameter_m()) / std::max(range * 0.5F, 1e-3F) + bin;
   const int side = std::clamp(static_cast<int>(std::ceil(2.0F * half_extent / bin)), 1, kMaxBinsPerSide);
   const float scale = static_cast<float>(side) / (2.0F * half_extent);
@@ -66,7 +71,7 @@ std::vector<int> visible_points(const TargetModel& model, const Eigen::Isometry3
     range_of[i] = r;
     nearest[static_cast<std::size_t>(b)] = std::min(nearest[static_cast<std::size_t>(b)], r);
   }
-  const auto tolerance = static_cast<float>(config.depth_tolerance_m);
+  const auto tolerance = static_cast<float>(config.depth_tolerance_m * spacing / model.spacing_m());
   for (std::size_t i = 0; i < n && out.size() < max_points; ++i) {
     if (bin_of[i] < 0) continue;
     if (range_of[i] <= nearest[static_cast<std::size_t>(bin_of[i])] + tolerance) out.push_back(static_cast<int>(i));

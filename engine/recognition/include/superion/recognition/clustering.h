@@ -1,6 +1,8 @@
 #pragma once
-// Euclidean clustering: connected components of the graph linking points closer than
-// tolerance_m (Rusu 2009, section 4.2), by breadth-first search over kd-tree radius queries.
+// Clusters of a height slice: the connected components of its occupied cells on a horizontal
+// grid (cells of cell_m, 8-connected), found by union-find over a hash of the cells. A slice is
+// thin, so this is Euclidean clustering (Rusu 2009, section 4.2) in the plane, in linear time:
+// a kd-tree search per point cost ten times more on slices that cut through the floor.
 
 #include <cstddef>
 #include <vector>
@@ -10,8 +12,9 @@
 namespace superion::recognition {
 
 // Clusters of points[subset[...]] with at least min_size members, as indices into points,
-// largest first.
-[[nodiscard]] std::vector<std::vector<int>> euclidean_clusters(const Points3f& points, const std::vector<int>& subset,
-                                                               float tolerance_m, std::size_t min_size);
+// largest first. Cells lie across `up` (the vertical; need not be unit length).
+[[nodiscard]] std::vector<std::vector<int>> horizontal_clusters(const Points3f& points, const std::vector<int>& subset,
+                                                                const Eigen::Vector3d& up, float cell_m,
+                                                                std::size_t min_size);
 
 }  // namespace superion::recognition

@@ -14,7 +14,8 @@
 //   (Chen & Medioni 1992; linearisation as in Low 2004), with the normals of the model, so the
 //   scene needs none; plus point_weight times the point-to-point distance, which keeps the pull
 //   along a face that the plane distance alone does not feel (a box sliding along its length).
-// - Converged when the update is below the tolerances once the schedule has reached its end.
+// - Converged when, at the final gate, a step moves the matched points (RMS) by less than
+//   translation_tolerance_m and turns them by less than rotation_tolerance_deg.
 // - Fitness is the RMS nearest-neighbour distance in metres of the source points within
 //   final_correspondence_distance_m; inlier_ratio is the fraction of source points within
 //   inlier_distance_m. (PCL's getFitnessScore is a mean *squared* distance: not this.)

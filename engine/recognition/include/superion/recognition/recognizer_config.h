@@ -28,7 +28,7 @@ struct AcceptanceConfig {
 
 struct DetectionConfig {
   double object_min_height_m = 0.02;      // above the seabed plane: standing on it
-  double cluster_tolerance_m = 0.025;     // Euclidean clustering inside a slice
+  double cluster_tolerance_m = 0.015;     // grid cell of the clustering inside a slice
   std::size_t min_cluster_points = 15;
   double max_cluster_extent_factor = 1.3;  // x model diameter: a wider cluster is not the target
   double candidate_merge_factor = 0.3;     // x model diameter: closer candidates (horizontally) merge
@@ -36,8 +36,11 @@ struct DetectionConfig {
   std::size_t max_candidates = 8;
   int yaw_seeds = 12;                      // orientations about the vertical (per symmetry period)
   std::size_t coarse_model_points = 200;
+  int coarse_first_round_iterations = 4;   // from every seed; then the best go on
+  std::size_t coarse_survivors = 12;       // seeds that go on to the full coarse schedule
   std::size_t fine_model_points = 1500;
   std::size_t refined_hypotheses = 3;      // best coarse results refined on the full cloud
+  double refine_stop_inlier_ratio = 0.9;   // an accepted refinement this good ends the refining
   bool retry_without_plane_removal = true;
   IcpConfig coarse_icp = default_coarse_icp();
   IcpConfig fine_icp = default_fine_icp();
@@ -52,6 +55,8 @@ struct TrackingConfig {
   double voxel_size_m = 0.01;
   std::size_t model_points = 800;
   std::size_t min_scene_points = 30;
+  double revisit_translation_m = 0.01;   // a step that moved more registers again with the new
+  double revisit_rotation_deg = 2.0;     // visible part of the model
   IcpConfig icp = default_tracking_icp();
 
   static IcpConfig default_tracking_icp();

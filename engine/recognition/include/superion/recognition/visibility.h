@@ -6,7 +6,9 @@
 //   max_view_angle_deg from the line of sight) is hidden or seen too obliquely to be measured;
 // - self-occlusion: a z-buffer over direction bins around the line of sight keeps, in each bin,
 //   the points within depth_tolerance_m of the nearest one.
-// A model that is a partial view (ModelSurface::view) is wholly visible.
+// A model that is a partial view (ModelSurface::view) is wholly visible. When only a few visible
+// points are wanted, only a prefix of the (randomly ordered) model is tested, with bins and depth
+// tolerance widened to its sparser sampling: the coarse registrations need 200 points, not 15,000.
 
 #include <cstddef>
 #include <vector>
