@@ -1,6 +1,8 @@
 # Use ccache when it is installed: rebuilds of the OpenCV/PCL-heavy units are the slow part.
+# CCACHE_BASEDIR makes the cached objects independent of the build folder's path, so a second
+# build folder of the same checkout (a sanitizer build, a helper's build) reuses them.
 find_program(SUPERION_CCACHE ccache)
 if(SUPERION_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
-  set(CMAKE_C_COMPILER_LAUNCHER ${SUPERION_CCACHE})
-  set(CMAKE_CXX_COMPILER_LAUNCHER ${SUPERION_CCACHE})
+  set(CMAKE_C_COMPILER_LAUNCHER ${CMAKE_COMMAND} -E env CCACHE_BASEDIR=${CMAKE_SOURCE_DIR} ${SUPERION_CCACHE})
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${CMAKE_COMMAND} -E env CCACHE_BASEDIR=${CMAKE_SOURCE_DIR} ${SUPERION_CCACHE})
 endif()

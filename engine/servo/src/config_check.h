@@ -1,18 +1,11 @@
 #pragma once
-// How every validate() of the servo reports a bad value: std::invalid_argument with the key as
-// written in a configuration file, the value, and the allowed range.
-
-#include <sstream>
-#include <stdexcept>
-#include <string_view>
+// The servo's validate() methods report bad values with the project's common checks
+// (superion/common/config_check.h): the key as written in a configuration file, the value and
+// the allowed values in words.
+#include "superion/common/config_check.h"
 
 namespace superion::servo::detail {
 
-inline void require(bool ok, std::string_view key, double value, std::string_view allowed) {
-  if (ok) return;
-  std::ostringstream message;
-  message << key << " = " << value << ": allowed " << allowed;
-  throw std::invalid_argument(message.str());
-}
+using config::require;
 
 }  // namespace superion::servo::detail
