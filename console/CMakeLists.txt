@@ -5,11 +5,14 @@ find_package(Curses REQUIRED)
 
 add_library(superion_console STATIC
   src/command_line.cpp
+  src/batch_session.cpp
   src/console_view.cpp
+  src/curses_text.cpp
   src/dds_engine_client.cpp
   src/in_process_client.cpp
   src/preview_render.cpp
   src/roi_editor.cpp
+  src/state_panels.cpp
   src/view_model.cpp)
 target_include_directories(superion_console PUBLIC include)
 target_include_directories(superion_console SYSTEM PRIVATE ${CURSES_INCLUDE_DIRS})

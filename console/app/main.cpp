@@ -8,6 +8,7 @@
 #include <csignal>
 #include <iostream>
 
+#include "superion/console/batch_session.h"
 #include "superion/console/console_view.h"
 #include "superion/console/dds_engine_client.h"
 #include "superion/transport/dds_config.h"
@@ -34,6 +35,15 @@ int main(int argc, char** argv) {
   app.add_option("--refresh-hz", view_options.refresh_hz, "screen refresh rate");
   app.add_option("--max-linear-mps", view_options.max_linear_mps, "full scale of the linear velocity bars");
   app.add_option("--max-angular-radps", view_options.max_angular_radps, "full scale of the angular velocity bars");
+  bool batch = false;
+  std::string expect = "auv";
+  console::BatchOptions batch_options;
+  app.add_flag("--batch", batch,
+               "no terminal UI: commands one per line on stdin (the : language, plus yes/no), JSON lines on stdout");
+  app.add_option("--status-hz", batch_options.status_hz, "--batch: status lines a second (0: none)");
+  app.add_option("--expect", expect, "--batch: the vehicles whose states make the picture complete")
+      ->check(CLI::IsMember({"auv", "hrov", "both"}));
+  app.add_flag("--exit-at-eof", batch_options.exit_at_end_of_input, "--batch: stop when stdin ends");
   CLI11_PARSE(app, argc, argv);
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);
@@ -61,6 +71,11 @@ int main(int argc, char** argv) {
     view_model.add_log(console::Severity::info,
                        "console " + vm_config.issuer + " on DDS domain " + std::to_string(domain) + "; h for help",
                        console::Clock::now());
+    if (batch) {
+      batch_options.expect_auv = expect != "hrov";
+      batch_options.expect_hrov = expect != "auv";
+      return console::run_batch(view_model, client, STDIN_FILENO, std::cout, batch_options, g_stop);
+    }
     console::ConsoleView view(view_model, client, view_options);
     view.run(g_stop);
   } catch (const std::exception& e) {

@@ -4,7 +4,6 @@
 
 #include <algorithm>
 #include <clocale>
-#include <cstdarg>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -13,6 +12,8 @@
 
 #include "superion/console/command_line.h"
 #include "superion/console/roi_editor.h"
+#include "curses_text.h"
+#include "state_panels.h"
 
 namespace superion::console {
 namespace {
@@ -22,83 +23,16 @@ constexpr int kKeyEscape = 27;
 constexpr int kKeyCtrlX = 24;  // e-stop, even while typing a command line
 constexpr float kMoveStepPx = 4.0F;
 
-enum Pair : short { kPairRed = 1, kPairGreen, kPairYellow, kPairCyan, kPairAlarm, kPairOk, kPairTitle };
 enum class Screen { main, help, log };
 
-// Lines fit an 80-column terminal.
-const std::vector<std::string> kHelp = {
-    "superion console - keys (x, Ctrl-X or F12: E-STOP from every screen)",
-    "",
-    " x Ctrl-X F12  E-STOP: every engine latches zero velocity",
-    " R             reset: release the e-stop (servoing stays disengaged)",
-    " r             ROI by keyboard: arrows/hjkl move, shift-arrows/HJKL resize,",
-    "               Enter sends, Esc cancels",
-    " mouse drag    ROI on the preview, then Enter sends, Esc cancels",
-    " e / d         engage / disengage servoing",
-    " c / v         confirm / reject the grasp pose shown, then y sends",
-    "               (any other key cancels)",
-    " m             recognition model (opens :model )",
-    " :             command line: roi X Y W H (full-frame px), engage, disengage,",
-    "               model NAME, confirm, reject, estop, reset, help, quit",
-    " l  log screen    h ?  this help    Q  quit the console",
-    "",
-    "Overlays: red = tracked corners s, green = desired s*, yellow = ROI drawn.",
-    "Mode: D detect, T track, LOST. A link is LOST when heartbeats stop.",
-    "",
-    "any key: back"};
-
-// printf into a std::string (checked by the compiler like printf).
-__attribute__((format(printf, 1, 2))) std::string fmt(const char* format, ...) {
-  char text[256];
-  va_list args;
-  va_start(args, format);
-  std::vsnprintf(text, sizeof text, format, args);
-  va_end(args);
-  return text;
-}
-
-const char* mode_name(msg::TrackMode m) {
-  switch (m) {
-    case msg::TrackMode::detect: return "D";
-    case msg::TrackMode::track: return "T";
-    case msg::TrackMode::lost: return "LOST";
-  }
-  return "?";
-}
-
-const char* recognition_name(msg::RecognitionMode m) {
-  switch (m) {
-    case msg::RecognitionMode::not_detected: return "NOT DETECTED";
-    case msg::RecognitionMode::detected: return "DETECTED";
-    case msg::RecognitionMode::tracking: return "TRACKING";
-  }
-  return "?";
-}
-
-// Roll, pitch, yaw (Z-Y-X Tait-Bryan) of a unit quaternion, degrees.
-std::array<double, 3> rpy_deg(const msg::Quaternion& q) {
-  const double roll = std::atan2(2 * (q.w * q.x + q.y * q.z), 1 - 2 * (q.x * q.x + q.y * q.y));
-  const double pitch = std::asin(std::clamp(2 * (q.w * q.y - q.z * q.x), -1.0, 1.0));
-  const double yaw = std::atan2(2 * (q.w * q.z + q.x * q.y), 1 - 2 * (q.y * q.y + q.z * q.z));
-  constexpr double kDeg = 180.0 / 3.14159265358979323846;
-  return {roll * kDeg, pitch * kDeg, yaw * kDeg};
-}
-
-std::string rates(const msg::Heartbeat& h) {
-  std::string out;
-  for (const auto& p : h.pipelines) {
-    if (p.name.rfind("estop", 0) == 0) continue;
-    out += fmt(" %s %.1fHz", p.name.c_str(), static_cast<double>(p.rate_hz));
-  }
-  return out;
-}
-
-void put(int y, int x, const std::string& text, int max_width, attr_t attr = A_NORMAL) {
-  if (max_width <= 0 || y < 0 || y >= LINES || x < 0 || x >= COLS) return;
-  attron(attr);
-  mvaddnstr(y, x, text.c_str(), std::min(max_width, COLS - x));
-  attroff(attr);
-}
+using enum view::Pair;
+using view::draw_help;
+using view::draw_log;
+using view::draw_state_panels;
+using view::fmt;
+using view::mode_name;
+using view::put;
+using view::rates;
 
 }  // namespace
 
@@ -240,7 +174,7 @@ struct ConsoleView::Impl {
     erase();
     draw_top_bar(now);
     if (screen == Screen::help) draw_help();
-    else if (screen == Screen::log) draw_log(1, LINES - 3);
+    else if (screen == Screen::log) draw_log(vm, 1, LINES - 3);
     else draw_main(now);
     draw_bottom(now);
     wnoutrefresh(stdscr);
@@ -295,8 +229,8 @@ struct ConsoleView::Impl {
       layout = fit_preview(vm.preview()->value.width, vm.preview()->value.height, area_cols, area_rows);
       if (color_mode == ColorMode::plain) draw_plain_preview();
     }
-    draw_panels(mid_top, COLS - panel_cols, panel_cols, mid_bottom - mid_top, now);
-    draw_log(mid_bottom, log_rows);
+    draw_state_panels(vm, options, mid_top, COLS - panel_cols, panel_cols, mid_bottom - mid_top, now);
+    draw_log(vm, mid_bottom, log_rows);
   }
 
   SampleGrid preview_grid() const {
@@ -368,95 +302,6 @@ struct ConsoleView::Impl {
     out += "\0338";
     std::fwrite(out.data(), 1, out.size(), stdout);
     std::fflush(stdout);
-  }
-
-  void draw_bar(int y, int x, int width, const char* name, double value, double full_scale, bool saturated) {
-    const int bar = std::max(4, width - 14);
-    const int half = bar / 2;
-    const int fill = static_cast<int>(std::lround(std::clamp(std::abs(value) / full_scale, 0.0, 1.0) * half));
-    std::string cells(static_cast<std::size_t>(bar), ' ');
-    cells[static_cast<std::size_t>(half)] = '|';
-    for (int i = 1; i <= fill; ++i) {
-      const int at = value >= 0 ? half + i : half - i;
-      if (at >= 0 && at < bar) cells[static_cast<std::size_t>(at)] = '=';
-    }
-    put(y, x, fmt("%-2s %+6.3f [", name, value), width);
-    put(y, x + 11, cells, bar, saturated ? (COLOR_PAIR(kPairRed) | A_BOLD) : COLOR_PAIR(kPairCyan));
-    put(y, x + 11 + bar, saturated ? "]!" : "]", 2);
-  }
-
-  void draw_panels(int top, int x, int width, int height, Clock::time_point now) {
-    int y = top;
-    const int bottom = top + height;
-    // IBVS panel.
-    if (vm.ibvs()) {
-      const auto& s = vm.ibvs()->value;
-      put(y, x, "IBVS ", 5, A_BOLD);
-      put(y, x + 5, s.engaged ? "ENGAGED" : "disengaged", 10, s.engaged ? (COLOR_PAIR(kPairGreen) | A_BOLD) : A_DIM);
-      put(y++, x + 16, fmt("|e| %.1f px", static_cast<double>(s.error_norm)), width - 16);
-    } else {
-      put(y++, x, "IBVS: no state yet", width, A_BOLD);
-    }
-    msg::Twist v = vm.ibvs() ? vm.ibvs()->value.velocity : msg::Twist{};
-    if (vm.velocity()) v = vm.velocity()->value.twist;  // what the vehicle is told, e-stop zero included
-    const std::uint8_t sat = vm.ibvs() ? vm.ibvs()->value.saturated_axes : 0;
-    const double lin = options.max_linear_mps, ang = options.max_angular_radps;
-    const struct { const char* n; double v; double s; std::uint8_t bit; } dofs[] = {
-        {"vx", v.linear.x, lin, msg::kAxisSurge}, {"vy", v.linear.y, lin, msg::kAxisSway},
-        {"vz", v.linear.z, lin, msg::kAxisHeave}, {"wx", v.angular.x, ang, msg::kAxisRoll},
-        {"wy", v.angular.y, ang, msg::kAxisPitch}, {"wz", v.angular.z, ang, msg::kAxisYaw}};
-    for (const auto& d : dofs) {
-      if (y >= bottom) return;
-      draw_bar(y++, x, width, d.n, d.v, d.s, (sat & d.bit) != 0);
-    }
-    if (vm.ibvs() && y < bottom) {
-      const auto& s = vm.ibvs()->value;
-      std::string saturated;
-      for (const auto& d : dofs)
-        if ((sat & d.bit) != 0) saturated += std::string(d.n) + " ";
-      if (saturated.empty()) saturated = "none ";
-      put(y++, x, "sat " + saturated + fmt(" appearance update %s", s.appearance_update ? "YES" : "no"), width,
-          sat != 0 ? COLOR_PAIR(kPairRed) : A_NORMAL);
-    }
-    if (++y >= bottom) return;
-    // Recognition panel.
-    if (!vm.recognition()) {
-      put(y, x, "H-ROV recognition: no state yet", width, A_BOLD);
-      return;
-    }
-    const auto& r = vm.recognition()->value;
-    put(y, x, "RECOG ", 6, A_BOLD);
-    put(y, x + 6, recognition_name(r.mode), 13,
-        COLOR_PAIR(r.mode == msg::RecognitionMode::not_detected ? kPairYellow : kPairGreen) | A_BOLD);
-    put(y++, x + 20, "model " + r.model_id, width - 20);
-    if (y >= bottom) return;
-    put(y++, x, fmt("fit %.4f m  seq %u  age %.1fs", static_cast<double>(r.fitness_m), r.pose_seq,
-                    std::chrono::duration<double>(now - vm.recognition()->received).count()), width);
-    if (y >= bottom) return;
-    const auto& p = r.pose.position;
-    put(y++, x, fmt("x %+.3f y %+.3f z %+.3f m", p.x, p.y, p.z), width);
-    if (y >= bottom) return;
-    const auto rpy = rpy_deg(r.pose.orientation);
-    put(y++, x, fmt("r %+.1f p %+.1f y %+.1f deg [%s]", rpy[0], rpy[1], rpy[2], r.header.frame_id.c_str()), width);
-    if (y >= bottom) return;
-    if (r.grasp_confirmed) put(y, x, "GRASP CONFIRMED", width, COLOR_PAIR(kPairOk) | A_BOLD);
-    else put(y, x, "c confirm / v reject grasp", width, A_DIM);
-  }
-
-  void draw_log(int top, int rows) {
-    const auto& log = vm.log();
-    const int shown = std::min<int>(rows, static_cast<int>(log.size()));
-    for (int i = 0; i < shown; ++i) {
-      const auto& e = log[log.size() - static_cast<std::size_t>(shown) + static_cast<std::size_t>(i)];
-      const attr_t attr = e.severity == Severity::error ? (COLOR_PAIR(kPairRed) | A_BOLD)
-                          : e.severity == Severity::warning ? COLOR_PAIR(kPairYellow) : A_NORMAL;
-      put(top + i, 0, e.text, COLS, attr);
-    }
-  }
-
-  void draw_help() {
-    for (std::size_t i = 0; i < kHelp.size() && static_cast<int>(i) + 2 < LINES - 2; ++i)
-      put(static_cast<int>(i) + 2, 1, kHelp[i], COLS - 2, i == 0 ? A_BOLD : A_NORMAL);
   }
 
   void draw_bottom(Clock::time_point now) {

@@ -56,6 +56,7 @@ void take_newest(transport::Reader<T>& reader, std::optional<T>& slot) {
 
 struct DdsEngineClient::Impl {
   transport::Writer<msg::OperatorCommand> commands;
+  transport::Writer<msg::Heartbeat> heartbeat;
   transport::Reader<msg::CompressedImage> preview;
   transport::Reader<msg::TrackState> track;
   transport::Reader<msg::IbvsState> ibvs;
@@ -70,6 +71,7 @@ struct DdsEngineClient::Impl {
 
   explicit Impl(transport::Participant& p)
       : commands(p, topics::kOperatorCommand, Qos::command()),
+        heartbeat(p, topics::kHeartbeat, Qos::state()),
         preview(p, topics::kAuvPreview, Qos::sensor(1)),
         track(p, topics::kAuvTrackState, Qos::state()),
         ibvs(p, topics::kAuvIbvsState, Qos::state()),
@@ -95,6 +97,8 @@ DdsEngineClient::DdsEngineClient(transport::Participant& participant)
 DdsEngineClient::~DdsEngineClient() = default;
 
 Status DdsEngineClient::send(const msg::OperatorCommand& command) { return impl_->commands.write(command); }
+
+Status DdsEngineClient::announce(const msg::Heartbeat& heartbeat) { return impl_->heartbeat.write(heartbeat); }
 
 EngineUpdates DdsEngineClient::poll(std::chrono::milliseconds timeout) {
   auto& im = *impl_;

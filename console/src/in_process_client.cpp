@@ -74,6 +74,17 @@ std::vector<msg::OperatorCommand> InProcessEngineClient::sent() const {
   return sent_;
 }
 
+Status InProcessEngineClient::announce(const msg::Heartbeat& heartbeat) {
+  const std::lock_guard lock(mutex_);
+  announced_.push_back(heartbeat);
+  return Status::ok();
+}
+
+std::vector<msg::Heartbeat> InProcessEngineClient::announced() const {
+  const std::lock_guard lock(mutex_);
+  return announced_;
+}
+
 InProcessEngineClient::Responder engine_like_responder(std::string responder_name) {
   auto latched = std::make_shared<bool>(false);
   return [latched, name = std::move(responder_name)](const msg::OperatorCommand& c) -> std::optional<msg::CommandAck> {

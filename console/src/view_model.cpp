@@ -41,6 +41,8 @@ void ViewModelConfig::validate() const {
     throw std::invalid_argument("console.link_timeout_ms must be in [100, 600000]");
   if (ack_timeout_ms < 100 || ack_timeout_ms > 600000)
     throw std::invalid_argument("console.ack_timeout_ms must be in [100, 600000]");
+  if (heartbeat_period_ms != 0 && (heartbeat_period_ms < 100 || heartbeat_period_ms > 10000))
+    throw std::invalid_argument("console.heartbeat_period_ms must be 0 (none) or in [100, 10000]");
   if (log_capacity < 10 || log_capacity > 100000)
     throw std::invalid_argument("console.log_capacity must be in [10, 100000]");
   if (camera_width_px < 0 || camera_height_px < 0 || camera_width_px > 16384 || camera_height_px > 16384 ||
@@ -111,6 +113,7 @@ void ViewModel::age_link(VehicleLink& link, const char* name, Clock::time_point 
 }
 
 void ViewModel::tick(Clock::time_point now) {
+  announce(now);
   age_link(auv_link_, "AUV", now);
   age_link(hrov_link_, "H-ROV", now);
   for (auto it = pending_.begin(); it != pending_.end();) {
@@ -147,6 +150,26 @@ void ViewModel::on_ack(const msg::CommandAck& a, Clock::time_point now) {
     last_outcome_->reason = a.reason;
     last_outcome_->responder = a.responder;
   }
+}
+
+void ViewModel::announce(Clock::time_point now) {
+  if (config_.heartbeat_period_ms == 0) return;
+  if (announce_seq_ == 0) started_ = now;
+  if (announce_seq_ > 0 && now < next_announce_) return;
+  next_announce_ = now + std::chrono::milliseconds(config_.heartbeat_period_ms);
+  msg::Heartbeat h;
+  const auto ns =
+      std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::system_clock::now().time_since_epoch()).count();
+  h.header.stamp = {static_cast<std::int32_t>(ns / 1000000000), static_cast<std::uint32_t>(ns % 1000000000)};
+  h.header.frame_id = "console";
+  h.process = config_.issuer;
+  h.role = "console";
+  h.seq = ++announce_seq_;
+  h.uptime_s = std::chrono::duration<double>(now - started_).count();
+  const Status s = client_.announce(h);
+  // Said once per failure streak, not every period.
+  if (!s && !announce_failing_) add_log(Severity::error, "console heartbeat not sent: " + s.message(), now);
+  announce_failing_ = !s;
 }
 
 Status ViewModel::send(msg::OperatorCommand c, std::string what, Clock::time_point now) {

@@ -1,6 +1,7 @@
 # The console: view-model (commands, acks, confirmations, link loss) on the in-process twin,
 # command line, ROI editor, preview rendering, and the DDS client (domain 90).
 add_executable(superion_console_tests
+  batch_session_test.cpp
   command_line_test.cpp
   dds_engine_client_test.cpp
   preview_render_test.cpp

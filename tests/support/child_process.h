@@ -22,13 +22,20 @@ namespace superion::testing {
 
 class ChildProcess {
  public:
-  explicit ChildProcess(std::vector<std::string> args) {
+  // with_stdin: the child's stdin is a pipe that write_stdin() feeds (else it inherits ours).
+  explicit ChildProcess(std::vector<std::string> args, bool with_stdin = false) {
     int fds[2];
     if (pipe(fds) != 0) throw std::runtime_error("pipe failed");
+    int in[2] = {-1, -1};
+    if (with_stdin && pipe(in) != 0) throw std::runtime_error("pipe failed");
     posix_spawn_file_actions_t actions;
     posix_spawn_file_actions_init(&actions);
     posix_spawn_file_actions_adddup2(&actions, fds[1], STDOUT_FILENO);
     posix_spawn_file_actions_addclose(&actions, fds[0]);
+    if (with_stdin) {
+      posix_spawn_file_actions_adddup2(&actions, in[0], STDIN_FILENO);
+      posix_spawn_file_actions_addclose(&actions, in[1]);
+    }
     std::vector<char*> argv;
     for (auto& a : args) argv.push_back(a.data());
     argv.push_back(nullptr);
@@ -36,6 +43,10 @@ class ChildProcess {
     posix_spawn_file_actions_destroy(&actions);
     close(fds[1]);
     out_ = fds[0];
+    if (with_stdin) {
+      close(in[0]);
+      in_ = in[1];
+    }
     if (rc != 0) {
       close(out_);
       throw std::runtime_error("cannot start " + args[0] + ": " + std::strerror(rc));
@@ -47,6 +58,7 @@ class ChildProcess {
       waitpid(pid_, nullptr, 0);
     }
     close(out_);
+    if (in_ >= 0) close(in_);
   }
   ChildProcess(const ChildProcess&) = delete;
   ChildProcess& operator=(const ChildProcess&) = delete;
@@ -101,9 +113,22 @@ class ChildProcess {
 
   [[nodiscard]] pid_t pid() const { return pid_; }
 
+  // Writes text to the child's stdin (constructed with_stdin); false when it cannot.
+  bool write_stdin(const std::string& text) {
+    if (in_ < 0) return false;
+    std::size_t done = 0;
+    while (done < text.size()) {
+      const ssize_t n = ::write(in_, text.data() + done, text.size() - done);
+      if (n <= 0) return false;
+      done += static_cast<std::size_t>(n);
+    }
+    return true;
+  }
+
  private:
   pid_t pid_ = 0;
   int out_ = -1;
+  int in_ = -1;
   bool exited_ = false;
   std::string buffer_;
   std::string output_;

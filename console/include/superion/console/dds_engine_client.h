@@ -19,6 +19,7 @@ class DdsEngineClient final : public EngineClient {
   ~DdsEngineClient() override;
 
   Status send(const msg::OperatorCommand& command) override;
+  Status announce(const msg::Heartbeat& heartbeat) override;
   EngineUpdates poll(std::chrono::milliseconds timeout) override;
 
  private:

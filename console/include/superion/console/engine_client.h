@@ -52,6 +52,10 @@ class EngineClient {
   // Publishes one command. A failure (a DDS error, a string too long) is a value.
   virtual Status send(const msg::OperatorCommand& command) = 0;
 
+  // Publishes the console's own heartbeat (role "console"): engines supervise the operator's
+  // presence with it and stop servoing when it stops (docs/safety.md).
+  virtual Status announce(const msg::Heartbeat& heartbeat) = 0;
+
   // Returns what arrived since the previous call; waits up to timeout when nothing has yet.
   virtual EngineUpdates poll(std::chrono::milliseconds timeout) = 0;
 };

@@ -17,6 +17,7 @@ class InProcessEngineClient final : public EngineClient {
   using Responder = std::function<std::optional<msg::CommandAck>(const msg::OperatorCommand&)>;
 
   Status send(const msg::OperatorCommand& command) override;
+  Status announce(const msg::Heartbeat& heartbeat) override;
   EngineUpdates poll(std::chrono::milliseconds timeout) override;
 
   void set_responder(Responder responder);
@@ -34,12 +35,15 @@ class InProcessEngineClient final : public EngineClient {
 
   // Every command sent so far, in order.
   [[nodiscard]] std::vector<msg::OperatorCommand> sent() const;
+  // Every heartbeat the console announced, in order.
+  [[nodiscard]] std::vector<msg::Heartbeat> announced() const;
 
  private:
   mutable std::mutex mutex_;
   std::condition_variable arrived_;
   EngineUpdates pending_;
   std::vector<msg::OperatorCommand> sent_;
+  std::vector<msg::Heartbeat> announced_;
   Responder responder_;
   std::string send_failure_;
 };

@@ -22,6 +22,9 @@ struct ViewModelConfig {
   std::int64_t link_timeout_ms = 3000;  // heartbeat age after which a vehicle's link is lost
   std::int64_t ack_timeout_ms = 3000;   // a command not answered in this time is reported
   std::size_t log_capacity = 200;       // log lines kept
+  // The console's own heartbeat (role "console", process = issuer), by which engines know the
+  // operator is there; 0: none (an engine then does not supervise this console).
+  std::int64_t heartbeat_period_ms = 500;
   // Full camera frame size, used to scale a ROI drawn on the preview before any TrackState told
   // the real size (0: unknown, ROI refused until a TrackState arrives).
   int camera_width_px = 0;
@@ -127,6 +130,7 @@ class ViewModel {
   void on_ack(const msg::CommandAck& ack, Clock::time_point now);
   void on_heartbeat(const msg::Heartbeat& heartbeat, Clock::time_point now);
   void age_link(VehicleLink& link, const char* name, Clock::time_point now);
+  void announce(Clock::time_point now);
 
   EngineClient& client_;
   ViewModelConfig config_;
@@ -144,6 +148,10 @@ class ViewModel {
   std::map<std::uint64_t, msg::CommandKind> kinds_;  // of every command sent, for the acks
   std::optional<CommandOutcome> last_outcome_;
   bool estop_latched_ = false;
+  Clock::time_point started_{};
+  Clock::time_point next_announce_{};
+  std::uint64_t announce_seq_ = 0;
+  bool announce_failing_ = false;
   std::map<std::string, std::string> last_errors_;  // by process, to log each new one once
 };
 
