@@ -1,7 +1,7 @@
 # superion-record / replay / bag as processes (domains 40..49), and the independent npm reader.
-add_executable(superion_record_tests record_test.cpp)
+add_executable(superion_record_tests record_test.cpp bounded_queue_test.cpp)
 target_include_directories(superion_record_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
-target_link_libraries(superion_record_tests PRIVATE superion::bag superion::transport superion::warnings
+target_link_libraries(superion_record_tests PRIVATE superion::record superion::bag superion::transport superion::warnings
                       GTest::gtest_main GTest::gmock Threads::Threads)
 
 # The npm reader runs from the build tree; its packages are installed there by a CTest fixture.

@@ -1,8 +1,15 @@
 #pragma once
 // Records what crosses the bus into a bag: discovers the topics on the domain, subscribes to each
 // with QoS matching its writers, and stores every sample's serialized CDR as received.
+//
+// Two threads: the one that calls run() waits on the readers and takes samples (moving each
+// sample's buffer, never copying it) into a bounded queue; a writer thread of its own empties the
+// queue into the bag (SQLite inserts in transactions of at most max_transaction_age). So a slow
+// disk, a WAL checkpoint or zstd never stall the DDS side; a full queue drops the sample and
+// counts it (TopicStats::dropped), it never blocks and never loses silently.
 #include <atomic>
 #include <chrono>
+#include <cstddef>
 #include <cstdint>
 #include <filesystem>
 #include <functional>
@@ -24,7 +31,11 @@ struct RecorderOptions {
   std::vector<std::string> topics;          // DDS topic names to record; empty: all that match pattern
   std::string pattern = "^rt/superion/";    // ECMAScript regex on DDS topic names
   bag::BagWriterOptions bag;
-  std::int32_t reader_depth = 512;          // keep-last depth of each reader's cache
+  // Readers of reliable topics keep all samples (KEEP_ALL: none is overwritten before it is
+  // taken); best-effort readers keep the last max(reader_depth, writer's depth).
+  std::int32_t reader_depth = 512;
+  std::size_t queue_max_bytes = std::size_t{1} << 30;  // between taking and writing (1 GiB: ~8 s of the benchmark load)
+  std::size_t queue_max_messages = 200000;
   std::chrono::milliseconds discovery_period{250};
   double duration_s = 0;                    // stop after this long (0: until stopped)
 };
@@ -34,7 +45,8 @@ struct TopicStats {
   std::string dds_type;
   std::uint64_t messages = 0;
   std::uint64_t bytes = 0;
-  std::uint64_t lost = 0;  // samples DDS reported lost before they reached the recorder
+  std::uint64_t lost = 0;     // samples DDS reported lost before they reached the recorder
+  std::uint64_t dropped = 0;  // taken but refused by the full queue (never stored)
 };
 
 struct RecorderStats {
@@ -42,7 +54,10 @@ struct RecorderStats {
   std::uint64_t messages = 0;
   std::uint64_t bytes = 0;
   std::uint64_t lost = 0;
+  std::uint64_t dropped = 0;
   std::uint64_t bag_bytes = 0;  // as stored (after compression)
+  std::uint64_t queue_bytes = 0;       // waiting for the writer thread now
+  std::uint64_t queue_peak_bytes = 0;  // the most that ever waited
   std::vector<TopicStats> topics;
   std::vector<std::string> skipped;  // topics seen but not recorded, with the reason
 };
