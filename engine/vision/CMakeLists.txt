@@ -4,16 +4,24 @@ find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs features2d flann 
 
 add_library(superion_vision STATIC
   src/baseline_detector.cpp
+  src/correlation.cpp
   src/descriptor_index.cpp
   src/detector.cpp
+  src/fhog.cpp
   src/frame.cpp
   src/guided_matching.cpp
+  src/haar_features.cpp
   src/homography.cpp
+  src/image_window.cpp
+  src/kcf.cpp
   src/opencv_trackers.cpp
   src/otb_groundtruth.cpp
   src/phog.cpp
   src/quad.cpp
+  src/scale_filter.cpp
   src/sift_features.cpp
+  src/struck.cpp
+  src/struck_svm.cpp
   src/target_model.cpp
   src/target_tracker.cpp
   src/track_metrics.cpp

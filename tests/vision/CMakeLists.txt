@@ -2,8 +2,10 @@
 # (skipped without the data folder).
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
 add_executable(superion_vision_tests
+  correlation_test.cpp
   descriptor_index_test.cpp
   detector_test.cpp
+  fhog_test.cpp
   frame_test.cpp
   guided_matching_test.cpp
   homography_test.cpp
@@ -15,6 +17,7 @@ add_executable(superion_vision_tests
   target_model_test.cpp
   target_tracker_test.cpp
   track_metrics_test.cpp
+  tracker_sequences_test.cpp
   tracker_test.cpp)
 target_include_directories(superion_vision_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/support ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(superion_vision_tests PRIVATE

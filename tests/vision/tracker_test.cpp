@@ -3,6 +3,8 @@
 #include "superion/vision/tracker.h"
 
 #include <gtest/gtest.h>
+
+#include <cmath>
 #include <opencv2/imgproc.hpp>
 
 #include "superion/vision/quad.h"
@@ -113,6 +115,51 @@ TEST(TrackerFactory, ValidateNamesTheKey) {
   o = TrackerOptions{};
   o.opencv_csrt.number_of_scales = 0;
   EXPECT_THROW(o.validate(), std::invalid_argument);
+  auto message = [](const TrackerOptions& options) {
+    try {
+      options.validate();
+    } catch (const std::invalid_argument& e) {
+      return std::string(e.what());
+    }
+    return std::string{};
+  };
+  o = TrackerOptions{};
+  o.kcf.padding = -1.0;
+  EXPECT_NE(message(o).find("trackers.kcf.padding"), std::string::npos) << message(o);
+  o = TrackerOptions{};
+  o.kcf.scale.number_of_scales = 32;  // must be odd
+  EXPECT_NE(message(o).find("trackers.kcf.scale.number_of_scales"), std::string::npos) << message(o);
+  o = TrackerOptions{};
+  o.kcf.lambda = std::nan("");
+  EXPECT_NE(message(o).find("trackers.kcf.lambda"), std::string::npos) << message(o);
+  o = TrackerOptions{};
+  o.struck.budget = 1;
+  EXPECT_NE(message(o).find("trackers.struck.budget"), std::string::npos) << message(o);
+  o = TrackerOptions{};
+  o.struck.search_radius_px = 0.0;
+  EXPECT_NE(message(o).find("trackers.struck.search_radius_px"), std::string::npos) << message(o);
+  EXPECT_EQ(message(TrackerOptions{}), "");
+  EXPECT_THROW(make_kcf_tracker(KcfConfig{.cell_size_px = 0}), std::invalid_argument);
+}
+
+TEST(Kcf, ReportsAPeakAndAPsrThatFallWhenTheTargetVanishes) {
+  const cv::Mat background = testing::textured_image({320, 240}, 41);
+  const cv::Mat patch = testing::textured_image({60, 60}, 42, 60);
+  std::unique_ptr<Tracker> kcf = make_kcf_tracker();
+  ASSERT_TRUE(kcf->init(testing::paste(background, patch, {100, 80}), {100, 80, 60, 60}).is_ok());
+  const Result<TrackerUpdate> seen = kcf->update(testing::paste(background, patch, {104, 82}));
+  ASSERT_TRUE(seen.is_ok());
+  EXPECT_GT(seen.value().confidence, 0.3f);
+  EXPECT_GT(seen.value().psr, 10.0f);
+  const cv::Mat flat(240, 320, CV_8UC3, cv::Scalar(100, 110, 120));  // nothing to correlate with
+  const Result<TrackerUpdate> gone = kcf->update(flat);
+  ASSERT_TRUE(gone.is_ok());
+  EXPECT_LT(gone.value().psr, seen.value().psr / 3.0f);
+  EXPECT_LT(gone.value().confidence, 0.5f * seen.value().confidence);
+  // Trackers without a PSR report NaN.
+  std::unique_ptr<Tracker> other = make_opencv_kcf_tracker();
+  ASSERT_TRUE(other->init(testing::paste(background, patch, {100, 80}), {100, 80, 60, 60}).is_ok());
+  EXPECT_TRUE(std::isnan(other->update(testing::paste(background, patch, {104, 82})).value().psr));
 }
 
 }  // namespace

@@ -201,8 +201,8 @@ class Dat final : public Method {
   vision::TargetTracker dat_;
 };
 
-// "dat" is DAT with its default tracker, "dat-<tracker>" DAT with that tracker, and a plain tracker
-// name is that tracker alone.
+// "dat" is DAT with its default tracker (our KCF), "dat-<tracker>" DAT with that tracker (dat-kcf,
+// dat-struck, dat-opencv-kcf, dat-opencv-csrt), and a plain tracker name is that tracker alone.
 std::unique_ptr<Method> make_method(const std::string& name) {
   if (name == "dat" || name.rfind("dat-", 0) == 0) {
     vision::TargetTrackerConfig config;
@@ -609,7 +609,7 @@ void add_vision_commands(CLI::App& app) {
       ->required();
   track->add_option("--gt", track_args->groundtruth, "ground-truth file (default DIR/groundtruth_rect.txt)");
   track->add_option("--tracker", track_args->trackers,
-                    "tracker(s), repeat or comma-separate: dat, dat-<tracker>, opencv-kcf, opencv-csrt")
+                    "tracker(s), repeat or comma-separate: dat (DAT with our KCF), dat-<tracker>, kcf, struck, opencv-kcf, opencv-csrt")
       ->required();
   track->add_option("--baseline", track_args->baseline, "tracker the others are compared with (several trackers)");
   track->add_option("--max-frames", track_args->max_frames, "score at most N frames (0 = all)")->check(CLI::NonNegativeNumber);

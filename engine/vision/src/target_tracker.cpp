@@ -1,6 +1,7 @@
 #include "superion/vision/target_tracker.h"
 
 #include <chrono>
+#include <cmath>
 #include <stdexcept>
 
 #include "config_check.h"
@@ -66,6 +67,9 @@ void TargetTrackerConfig::validate(std::string_view prefix) const {
   }
   trackers.validate(detail::key_name(prefix, "trackers"));
   detail::require_above(prefix, "phog_loss_threshold", phog_loss_threshold, 0.0, 2.0);
+  detail::require_in_range(prefix, "psr_loss_threshold", psr_loss_threshold, 0.0, 1e6);
+  detail::require_in_range(prefix, "confidence_drop_ratio", confidence_drop_ratio, 0.0, 0.999);
+  detail::require_above(prefix, "confidence_mean_rate", confidence_mean_rate, 0.0, 1.0);
   detail::require_in_range(prefix, "border_margin_px", border_margin_px, 0.0, 100.0);
   detail::require_in_range(prefix, "redetect_interval_frames", redetect_interval_frames, 0, 1'000'000);
 }
@@ -84,6 +88,7 @@ void TargetTracker::reset() {
   state_ = State::idle;
   frame_size_ = {};
   frames_since_detection_ = 0;
+  confidence_mean_ = std::numeric_limits<double>::quiet_NaN();
 }
 
 Result<TrackFrame> TargetTracker::start(const cv::Mat& frame, const cv::Rect2d& roi) {
@@ -108,6 +113,7 @@ Result<TrackFrame> TargetTracker::start(const cv::Mat& frame, const cv::Rect2d& 
   state_ = State::tracking;
   frame_size_ = model_->image_size;
   frames_since_detection_ = 0;
+  confidence_mean_ = std::numeric_limits<double>::quiet_NaN();
 
   result.mode = TrackMode::track;
   set_box(result, model_->roi);
@@ -166,6 +172,7 @@ TrackFrame TargetTracker::step(const cv::Mat& frame, TrackFrame result) {
     cause = update.error();
   } else {
     result.tracker_confidence = update.value().confidence;
+    result.tracker_psr = update.value().psr;
     box = update.value().box;
     cause = loss_cause(frame, update.value(), result);
   }
@@ -173,6 +180,7 @@ TrackFrame TargetTracker::step(const cv::Mat& frame, TrackFrame result) {
     if (!cause) {
       result.mode = TrackMode::track;
       set_box(result, box);
+      update_confidence_mean(result.tracker_confidence);
       return result;
     }
     state_ = State::searching;  // lost: search at once, on this same frame
@@ -203,6 +211,7 @@ TrackFrame TargetTracker::step(const cv::Mat& frame, TrackFrame result) {
     result.mode = TrackMode::track;
     set_box(result, box);
     append_note(result, "re-acquired: the tracked box verifies again");
+    update_confidence_mean(result.tracker_confidence);
   }
   return result;
 }
@@ -212,6 +221,16 @@ std::optional<std::string> TargetTracker::loss_cause(const cv::Mat& frame, const
   if (!update.ok) return "the tracker reports failure";
   if (config_.lose_at_border && touches_border(update.box, frame_size_, config_.border_margin_px)) {
     return "the box reaches the image border";
+  }
+  // The tracker's own cues, when the detector can undo a loss; NaN never fires: !(NaN < t).
+  if (detector_.has_model()) {
+    if (config_.psr_loss_threshold > 0.0 && update.psr < config_.psr_loss_threshold) {
+      return "tracker PSR " + std::to_string(update.psr) + " < " + std::to_string(config_.psr_loss_threshold);
+    }
+    if (config_.confidence_drop_ratio > 0.0 && update.confidence < config_.confidence_drop_ratio * confidence_mean_) {
+      return "tracker confidence " + std::to_string(update.confidence) + " < " +
+             std::to_string(config_.confidence_drop_ratio) + " x its mean " + std::to_string(confidence_mean_);
+    }
   }
   const Result<Phog> phog = compute_phog(frame, update.box, config_.model.phog);
   if (!phog) return "PHOG: " + phog.error();
@@ -234,10 +253,18 @@ bool TargetTracker::adopt_detection(const cv::Mat& frame, const DetectionResult&
   }
   state_ = State::tracking;
   frames_since_detection_ = 0;
+  confidence_mean_ = std::numeric_limits<double>::quiet_NaN();  // a new start for the tracker
   result.mode = TrackMode::detect;
   result.corners = detection.corners;
   result.box = detection.box;
   return true;
+}
+
+void TargetTracker::update_confidence_mean(float confidence) {
+  if (!std::isfinite(confidence)) return;
+  confidence_mean_ = std::isfinite(confidence_mean_)
+                         ? (1.0 - config_.confidence_mean_rate) * confidence_mean_ + config_.confidence_mean_rate * confidence
+                         : double(confidence);
 }
 
 Status TargetTracker::update_model(const cv::Mat& frame, const cv::Rect2d& roi) {

@@ -30,11 +30,20 @@ std::string_view to_string(TrackMode mode);
 struct TargetTrackerConfig {
   TargetModelConfig model{};
   DetectorConfig detector{};
-  std::string tracker = "opencv-kcf";  // a name of tracker_names()
+  std::string tracker = "kcf";  // a name of tracker_names()
   // DAT has its own loss check, so OpenCV's KCF is let to carry on at lower correlation peaks than
   // its stand-alone default (0.5): below the threshold OpenCV's KCF stops moving and adapting.
   TrackerOptions trackers{.opencv_kcf = {.detect_threshold = 0.2}};
   double phog_loss_threshold = 0.9;    // chi-square PHOG distance above which the track is lost, (0, 2]
+  // Second loss cues, the tracker's own, used only when the target can be re-detected (a textured
+  // model): on a textureless target a loss cannot be undone by the detector, and these cues also
+  // fire on hard but correct frames. A tracker without them (NaN) gives no cue; 0 = off.
+  // Peak-to-sidelobe ratio (TrackerUpdate::psr, our KCF's) below this is lost. [0, 1e6]
+  double psr_loss_threshold = 3.0;
+  // Confidence (our KCF: the correlation peak; Struck: the SVM score) below this fraction of its
+  // running mean over the tracked frames is lost: a sudden drop, as when the target is covered. [0, 1)
+  double confidence_drop_ratio = 0.5;
+  double confidence_mean_rate = 0.1;  // learning rate of that running mean, (0, 1]
   bool lose_at_border = true;          // a tracked box within border_margin_px of the edge is lost
   double border_margin_px = 0.0;       // [0, 100]
   int redetect_interval_frames = 150;  // forced detection every N tracked frames (drift); 0 = off, [0, 1e6]
@@ -56,6 +65,7 @@ struct TrackFrame {
   int matches = 0;
   float phog_distance = std::numeric_limits<float>::quiet_NaN();       // when a tracked box was checked
   float tracker_confidence = std::numeric_limits<float>::quiet_NaN();  // when the tracker gives one
+  float tracker_psr = std::numeric_limits<float>::quiet_NaN();         // when the tracker gives one
   double processing_time_ms = 0.0;
   bool detection_ran = false;  // the detector ran on this frame (found or not)
   std::string note;            // why lost / what changed, for logs; empty on a plain tracked frame
@@ -99,6 +109,7 @@ class TargetTracker {
   TrackFrame step(const cv::Mat& frame, TrackFrame result);
   std::optional<std::string> loss_cause(const cv::Mat& frame, const TrackerUpdate& update, TrackFrame& result) const;
   bool adopt_detection(const cv::Mat& frame, const DetectionResult& detection, TrackFrame& result);
+  void update_confidence_mean(float confidence);
 
   TargetTrackerConfig config_;
   std::unique_ptr<TargetModel> model_;
@@ -107,6 +118,7 @@ class TargetTracker {
   State state_ = State::idle;
   cv::Size frame_size_;
   int frames_since_detection_ = 0;
+  double confidence_mean_ = std::numeric_limits<double>::quiet_NaN();  // over verified tracked frames
 };
 
 }  // namespace superion::vision

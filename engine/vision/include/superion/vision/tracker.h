@@ -20,6 +20,9 @@ struct TrackerUpdate {
   // The tracker's own score for this frame, higher is surer (e.g. a correlation peak); NaN when
   // the tracker exposes none.
   float confidence = std::numeric_limits<float>::quiet_NaN();
+  // Peak-to-sidelobe ratio of a correlation tracker's response (Bolme et al., CVPR 2010): how much
+  // the peak stands out of the rest of the response; NaN when the tracker has none.
+  float psr = std::numeric_limits<float>::quiet_NaN();
   bool ok = false;  // false: the tracker itself reports the target lost
 };
 

@@ -8,20 +8,24 @@
 #include <vector>
 
 #include "superion/common/result.h"
+#include "superion/vision/kcf.h"
 #include "superion/vision/opencv_trackers.h"
+#include "superion/vision/struck.h"
 #include "superion/vision/tracker.h"
 
 namespace superion::vision {
 
 struct TrackerOptions {
+  KcfConfig kcf{};
+  StruckConfig struck{};
   OpenCvKcfConfig opencv_kcf{};
   OpenCvCsrtConfig opencv_csrt{};
 
-  // Throws std::invalid_argument naming the bad key ("<prefix>.opencv_kcf.detect_threshold", ...).
+  // Throws std::invalid_argument naming the bad key ("<prefix>.kcf.padding", ...).
   void validate(std::string_view prefix = "trackers") const;
 };
 
-// The names make_tracker knows: "opencv-kcf", "opencv-csrt".
+// The names make_tracker knows: "kcf", "struck", "opencv-kcf", "opencv-csrt".
 std::vector<std::string> tracker_names();
 bool is_tracker_name(std::string_view name);
 

@@ -1,0 +1,48 @@
+#pragma once
+// Our KCF: kernelized correlation filter on fHOG features (Henriques, Caseiro, Martins, Batista,
+// "High-Speed Tracking with Kernelized Correlation Filters", TPAMI 2015) with a DSST scale filter
+// (Danelljan, Häger, Shahbaz Khan, Felsberg, "Accurate Scale Estimation for Robust Visual
+// Tracking", BMVC 2014). Every update reports the response peak as its confidence and the
+// peak-to-sidelobe ratio (TrackerUpdate::psr), which DAT uses as a loss cue.
+#include <memory>
+#include <string_view>
+
+#include "superion/vision/tracker.h"
+
+namespace superion::vision {
+
+// DSST's one-dimensional scale filter; defaults are the paper's.
+struct ScaleFilterConfig {
+  bool enabled = true;               // false: fixed box size (plain KCF)
+  int number_of_scales = 33;         // S, odd, [1, 65]
+  double scale_step = 1.02;          // a: the scales are a^n, n = -(S-1)/2 .. (S-1)/2, (1, 1.5]
+  double sigma_factor = 0.25;        // label std = sigma_factor * sqrt(S) scale steps, (0, 10]
+  double lambda = 0.01;              // regularisation, (0, 1]
+  double learning_rate = 0.025;      // model interpolation factor, (0, 1]
+  double model_area_px = 512.0;      // every scale sample is resampled to this area (target's aspect), [64, 4096]
+  double min_scale = 0.1;            // bounds of the box size relative to the initial box, (0, 1]
+  double max_scale = 10.0;           // [1, 100]
+
+  void validate(std::string_view prefix = "scale") const;
+};
+
+struct KcfConfig {  // defaults are the paper's HOG settings (TPAMI 2015, Table 1 / sec. 6)
+  int cell_size_px = 4;              // fHOG cell side, in template pixels, [1, 16]
+  double padding = 1.5;              // the window is (1 + padding) x the target, [0, 5]
+  // Fixed template: the window is resampled so that the sqrt of its area is this many pixels, then
+  // cut into cells. Bounds the cost per frame whatever the target size. [32, 512]
+  double template_size_px = 128.0;
+  double kernel_sigma = 0.5;         // Gaussian kernel bandwidth (eq. 31), (0, 10]
+  double lambda = 1e-4;              // ridge regularisation (eq. 17), (0, 1]
+  double interp_factor = 0.02;       // linear interpolation of model and coefficients, (0, 1]
+  double output_sigma_factor = 0.1;  // label std = factor * sqrt(target area) / cell, (0, 1]
+  // Three CIE Lab channels (cell means) beside the 31 fHOG ones; false: fHOG of grey only.
+  bool use_color = true;
+  ScaleFilterConfig scale{};
+
+  void validate(std::string_view prefix = "kcf") const;
+};
+
+std::unique_ptr<Tracker> make_kcf_tracker(const KcfConfig& config = {});
+
+}  // namespace superion::vision

@@ -1,0 +1,140 @@
+#include "superion/vision/fhog.h"
+
+#include <opencv2/imgproc.hpp>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+
+namespace superion::vision {
+namespace {
+
+constexpr int kSensitiveBins = 18;    // over 360 degrees
+constexpr int kInsensitiveBins = 9;   // over 180 degrees
+constexpr float kTruncation = 0.2f;   // the paper's alpha
+constexpr float kTextureWeight = 0.2357f;  // 1/sqrt(18): the energy features' scale (paper sec. 6.3)
+
+// Gradient magnitude and orientation votes accumulated into 18-bin cell histograms (bilinear in
+// space, linear in orientation). hist has cells_y x cells_x x 18 floats.
+void cell_histograms(const cv::Mat& image, int cell, int cells_x, int cells_y, std::vector<float>& hist) {
+  cv::Mat gray;
+  image.convertTo(gray, CV_32F);
+  cv::Mat dx, dy, magnitude, angle;
+  // Centred differences [-1 0 1] without smoothing: Dalal & Triggs found smoothing hurts.
+  cv::Sobel(gray, dx, CV_32F, 1, 0, 1, 1.0, 0.0, cv::BORDER_REPLICATE);
+  cv::Sobel(gray, dy, CV_32F, 0, 1, 1, 1.0, 0.0, cv::BORDER_REPLICATE);
+  cv::cartToPolar(dx, dy, magnitude, angle, false);  // angle in [0, 2 pi)
+
+  // Votes go into a grid padded by one cell on every side, so that no vote needs a bounds check;
+  // the padding is dropped at the end (votes there belong to no cell of the output).
+  const int padded_x = cells_x + 2, padded_y = cells_y + 2;
+  std::vector<float> padded(static_cast<std::size_t>(padded_x * padded_y * kSensitiveBins), 0.0f);
+  const float bins_per_radian = float(kSensitiveBins / (2.0 * CV_PI));
+  const float inv_cell = 1.0f / float(cell);
+  const int width = cells_x * cell, height = cells_y * cell;
+  // Per column: the left cell (padded index) and the weight of the right one, the same for every row.
+  std::vector<int> column_cell(static_cast<std::size_t>(width));
+  std::vector<float> column_weight(static_cast<std::size_t>(width));
+  for (int x = 0; x < width; ++x) {
+    // Cell coordinate of the pixel centre: cell c covers [c*cell, (c+1)*cell), its centre at c + 0.5.
+    const float cx = (float(x) + 0.5f) * inv_cell - 0.5f;
+    const int x0 = int(std::floor(cx));
+    column_cell[std::size_t(x)] = x0 + 1;
+    column_weight[std::size_t(x)] = cx - float(x0);
+  }
+  for (int y = 0; y < height; ++y) {
+    const float* mag_row = magnitude.ptr<float>(y);
+    const float* ang_row = angle.ptr<float>(y);
+    const float cy = (float(y) + 0.5f) * inv_cell - 0.5f;
+    const int y0 = int(std::floor(cy));
+    const float wy1 = cy - float(y0), wy0 = 1.0f - wy1;
+    float* top = &padded[std::size_t(y0 + 1) * padded_x * kSensitiveBins];
+    float* bottom = top + std::size_t(padded_x) * kSensitiveBins;
+    for (int x = 0; x < width; ++x) {
+      const float m = mag_row[x];
+      if (m <= 0.0f) continue;
+      const float o = ang_row[x] * bins_per_radian;
+      int b0 = int(o);
+      const float wb1 = o - float(b0), wb0 = 1.0f - wb1;
+      b0 %= kSensitiveBins;
+      const int b1 = b0 + 1 == kSensitiveBins ? 0 : b0 + 1;
+      const float wx1 = column_weight[std::size_t(x)], wx0 = 1.0f - wx1;
+      const std::size_t left = std::size_t(column_cell[std::size_t(x)]) * kSensitiveBins;
+      const std::size_t right = left + kSensitiveBins;
+      const float m0 = m * wb0, m1 = m * wb1;
+      top[left + b0] += wy0 * wx0 * m0;
+      top[left + b1] += wy0 * wx0 * m1;
+      top[right + b0] += wy0 * wx1 * m0;
+      top[right + b1] += wy0 * wx1 * m1;
+      bottom[left + b0] += wy1 * wx0 * m0;
+      bottom[left + b1] += wy1 * wx0 * m1;
+      bottom[right + b0] += wy1 * wx1 * m0;
+      bottom[right + b1] += wy1 * wx1 * m1;
+    }
+  }
+  hist.resize(std::size_t(cells_x) * cells_y * kSensitiveBins);
+  for (int y = 0; y < cells_y; ++y) {
+    const float* src = &padded[(std::size_t(y + 1) * padded_x + 1) * kSensitiveBins];
+    std::copy_n(src, std::size_t(cells_x) * kSensitiveBins, &hist[std::size_t(y) * cells_x * kSensitiveBins]);
+  }
+}
+
+}  // namespace
+
+void compute_fhog(const cv::Mat& image, int cell_size_px, std::vector<cv::Mat>& planes) {
+  CV_Assert(image.channels() == 1 && (image.depth() == CV_8U || image.depth() == CV_32F));
+  CV_Assert(cell_size_px >= 1 && image.cols >= cell_size_px && image.rows >= cell_size_px);
+  const int cells_x = image.cols / cell_size_px, cells_y = image.rows / cell_size_px;
+  std::vector<float> hist;
+  cell_histograms(image, cell_size_px, cells_x, cells_y, hist);
+
+  // Energy of each cell: squared norm of its contrast-insensitive histogram (paper eq. 19's N).
+  std::vector<float> energy(std::size_t(cells_x) * cells_y);
+  for (std::size_t c = 0; c < energy.size(); ++c) {
+    const float* h = &hist[c * kSensitiveBins];
+    float e = 0.0f;
+    for (int b = 0; b < kInsensitiveBins; ++b) e += (h[b] + h[b + kInsensitiveBins]) * (h[b] + h[b + kInsensitiveBins]);
+    energy[c] = e;
+  }
+  auto energy_at = [&](int y, int x) {  // the grid's edge cells stand in for the missing neighbours
+    return energy[std::size_t(std::clamp(y, 0, cells_y - 1)) * cells_x + std::clamp(x, 0, cells_x - 1)];
+  };
+
+  planes.resize(kFhogChannels);
+  for (cv::Mat& p : planes) p.create(cells_y, cells_x, CV_32F);
+  constexpr float kEps = 1e-4f;
+  for (int y = 0; y < cells_y; ++y) {
+    for (int x = 0; x < cells_x; ++x) {
+      // The four normalisation factors 1/N_{d,g}(i,j), d, g in {-1, +1} (paper eq. 20).
+      std::array<float, 4> norm{};
+      int k = 0;
+      for (int dy : {-1, 1}) {
+        for (int dx : {-1, 1}) {
+          const float block = energy_at(y, x) + energy_at(y + dy, x) + energy_at(y, x + dx) + energy_at(y + dy, x + dx);
+          norm[k++] = 1.0f / std::sqrt(block + kEps);
+        }
+      }
+      const float* h = &hist[(std::size_t(y) * cells_x + x) * kSensitiveBins];
+      std::array<float, 4> texture{};
+      // Features: the sum over the four truncated normalisations (x 0.5), i.e. the paper's
+      // projection of the 4 x 27 features onto their sums over normalisations (sec. 6.3).
+      for (int b = 0; b < kSensitiveBins; ++b) {
+        float sum = 0.0f;
+        for (int n = 0; n < 4; ++n) {
+          const float v = std::min(h[b] * norm[n], kTruncation);
+          sum += v;
+          texture[n] += v;
+        }
+        planes[b].at<float>(y, x) = 0.5f * sum;
+      }
+      for (int b = 0; b < kInsensitiveBins; ++b) {
+        float sum = 0.0f;
+        for (int n = 0; n < 4; ++n) sum += std::min((h[b] + h[b + kInsensitiveBins]) * norm[n], kTruncation);
+        planes[kSensitiveBins + b].at<float>(y, x) = 0.5f * sum;
+      }
+      for (int n = 0; n < 4; ++n) planes[kSensitiveBins + kInsensitiveBins + n].at<float>(y, x) = kTextureWeight * texture[n];
+    }
+  }
+}
+
+}  // namespace superion::vision

@@ -1,0 +1,187 @@
+#include "superion/vision/kcf.h"
+
+#include <opencv2/imgproc.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include "config_check.h"
+#include "image_window.h"
+#include "scale_filter.h"
+#include "superion/vision/correlation.h"
+#include "superion/vision/fhog.h"
+
+namespace superion::vision {
+namespace {
+
+// a / b element-wise for full complex spectra (CV_32FC2); b is k^{xx} + lambda, never zero.
+cv::Mat complex_divide(const cv::Mat& a, const cv::Mat& b) {
+  cv::Mat out(a.size(), CV_32FC2);
+  for (int r = 0; r < a.rows; ++r) {
+    const cv::Vec2f* pa = a.ptr<cv::Vec2f>(r);
+    const cv::Vec2f* pb = b.ptr<cv::Vec2f>(r);
+    cv::Vec2f* po = out.ptr<cv::Vec2f>(r);
+    for (int c = 0; c < a.cols; ++c) {
+      const float den = pb[c][0] * pb[c][0] + pb[c][1] * pb[c][1];
+      po[c] = {(pa[c][0] * pb[c][0] + pa[c][1] * pb[c][1]) / den, (pa[c][1] * pb[c][0] - pa[c][0] * pb[c][1]) / den};
+    }
+  }
+  return out;
+}
+
+class Kcf final : public Tracker {
+ public:
+  explicit Kcf(const KcfConfig& config) : config_(config), scale_filter_(config.scale) { config_.validate(); }
+  [[nodiscard]] std::string_view name() const override { return "kcf"; }
+
+ protected:
+  [[nodiscard]] Input input() const override { return config_.use_color ? Input::bgr8 : Input::gray8; }
+
+  void do_init(const cv::Mat& frame, const cv::Rect2d& box) override {
+    const int cell = config_.cell_size_px;
+    target_size_ = box.size();
+    centre_ = {box.x + 0.5 * box.width - 0.5, box.y + 0.5 * box.height - 0.5};  // pixel-centre coordinates
+    scale_ = 1.0;
+    // Fixed template: the padded window, resampled so that sqrt(area) = template_size_px, in
+    // cells rounded up to sizes the DFT is fast for.
+    const cv::Size2d window{target_size_.width * (1.0 + config_.padding), target_size_.height * (1.0 + config_.padding)};
+    const double to_template = config_.template_size_px / std::sqrt(window.area());
+    cells_ = {cv::getOptimalDFTSize(std::max(2, int(std::ceil(window.width * to_template / cell)))),
+              cv::getOptimalDFTSize(std::max(2, int(std::ceil(window.height * to_template / cell))))};
+    patch_size_ = {cells_.width * cell, cells_.height * cell};
+    window_size_ = {patch_size_.width / to_template, patch_size_.height / to_template};  // frame px at scale 1
+
+    cosine_window_ = cosine_window(cells_);
+    // Label std in cells (sec. 5.1; the reference code's output_sigma_factor * sqrt(prod(target)) / cell).
+    const double sigma = config_.output_sigma_factor * std::sqrt(target_size_.area()) * to_template / cell;
+    cv::dft(gaussian_labels(cells_, sigma), labels_spectrum_, cv::DFT_COMPLEX_OUTPUT);
+    exclusion_radius_ = std::max(1, int(std::ceil(3.0 * sigma)));
+
+    model_ = features(frame, centre_, scale_).spectra;
+    alpha_spectrum_ = train(model_);
+    if (config_.scale.enabled) scale_filter_.init(frame, centre_, target_size_);
+  }
+
+  TrackerUpdate do_update(const cv::Mat& frame) override {
+    // 1. Detection (eq. 22): the response over all cyclic shifts of the window at the last
+    //    position, f(z) = F^-1(F(k^{xz}) . alpha^), and its peak, refined below a cell.
+    const Sample z = features(frame, centre_, scale_);
+    cv::Mat k_spectrum, response_spectrum, response;
+    cv::dft(gaussian_correlation(model_, z.spectra, config_.kernel_sigma), k_spectrum, cv::DFT_COMPLEX_OUTPUT);
+    cv::mulSpectrums(k_spectrum, alpha_spectrum_, response_spectrum, 0);
+    cv::idft(response_spectrum, response, cv::DFT_SCALE | cv::DFT_REAL_OUTPUT);
+    const ResponsePeak peak = find_peak(response, exclusion_radius_);
+    // A shift of d cells moves the target by d * cell template px = d * cell * (window / patch) frame px.
+    const double px_per_cell_x = config_.cell_size_px * z.window.width / patch_size_.width;
+    const double px_per_cell_y = config_.cell_size_px * z.window.height / patch_size_.height;
+    centre_ = {std::clamp(z.centre.x + peak.shift.x * px_per_cell_x, 0.0, double(frame.cols - 1)),
+               std::clamp(z.centre.y + peak.shift.y * px_per_cell_y, 0.0, double(frame.rows - 1))};
+
+    // 2. Scale (DSST) at the new position.
+    if (config_.scale.enabled) scale_ = scale_filter_.estimate(frame, centre_, scale_);
+
+    // 3. Learning at the new position and scale: new coefficients (eq. 17), then linear
+    //    interpolation of the model and of the coefficients (sec. 5.4).
+    const Sample x = features(frame, centre_, scale_);
+    const cv::Mat alpha = train(x.spectra);
+    interpolate(model_, x.spectra, config_.interp_factor);
+    cv::addWeighted(alpha_spectrum_, 1.0 - config_.interp_factor, alpha, config_.interp_factor, 0.0, alpha_spectrum_);
+    if (config_.scale.enabled) scale_filter_.learn(frame, centre_, scale_);
+
+    TrackerUpdate result;
+    const cv::Size2d size{target_size_.width * scale_, target_size_.height * scale_};
+    result.box = {centre_.x + 0.5 - 0.5 * size.width, centre_.y + 0.5 - 0.5 * size.height, size.width, size.height};
+    result.confidence = float(peak.value);
+    result.psr = float(peak.psr);
+    result.ok = std::isfinite(peak.value) && std::isfinite(peak.psr);
+    return result;
+  }
+
+  void do_reset() override {
+    model_ = {};
+    alpha_spectrum_.release();
+  }
+
+ private:
+  struct Sample {
+    FeatureSpectra spectra;
+    cv::Point2d centre;  // frame px of the window actually sampled
+    cv::Size2d window;
+  };
+
+  // fHOG of the window at `centre` (window_size_ x scale frame px, resampled to the template),
+  // times the cosine window, transformed.
+  Sample features(const cv::Mat& frame, const cv::Point2d& centre, double scale) {
+    const detail::ImageWindow w =
+        detail::sample_window(frame, centre, {window_size_.width * scale, window_size_.height * scale}, patch_size_);
+    if (w.pixels.channels() == 1) {
+      compute_fhog(w.pixels, config_.cell_size_px, planes_);
+    } else {
+      cv::cvtColor(w.pixels, gray_, cv::COLOR_BGR2GRAY);
+      compute_fhog(gray_, config_.cell_size_px, planes_);
+      // Colour: the CIE Lab mean of every cell, centred and scaled to [-0.5, 0.5], as three more
+      // channels (fHOG sees only grey edges; a bright or coloured target on texture needs this).
+      // (Lab of the cell's mean colour: the cells are small, and it costs a 16th of the pixels.)
+      cv::resize(w.pixels, lab_, cells_, 0, 0, cv::INTER_AREA);
+      cv::cvtColor(lab_, lab_cells_, cv::COLOR_BGR2Lab);
+      lab_cells_.convertTo(lab_cells_, CV_32F, 1.0 / 255.0, -0.5);
+      cv::split(lab_cells_, lab_planes_);
+      planes_.insert(planes_.end(), lab_planes_.begin(), lab_planes_.end());
+    }
+    return {to_spectra(planes_, cosine_window_), w.centre, w.size};
+  }
+
+  // Kernel ridge regression in the Fourier domain: alpha^ = y^ / (k^{xx} + lambda) (eq. 17).
+  cv::Mat train(const FeatureSpectra& x) const {
+    cv::Mat k_spectrum;
+    cv::dft(gaussian_correlation(x, x, config_.kernel_sigma), k_spectrum, cv::DFT_COMPLEX_OUTPUT);
+    k_spectrum += cv::Scalar(config_.lambda, 0.0);
+    return complex_divide(labels_spectrum_, k_spectrum);
+  }
+
+  KcfConfig config_;
+  detail::ScaleFilter scale_filter_;
+  cv::Size2d target_size_;  // at init, frame px
+  cv::Point2d centre_;      // pixel-centre coordinates
+  double scale_ = 1.0;
+  cv::Size cells_, patch_size_;
+  cv::Size2d window_size_;  // frame px at scale 1
+  cv::Mat cosine_window_, labels_spectrum_, alpha_spectrum_;
+  FeatureSpectra model_;
+  int exclusion_radius_ = 1;
+  std::vector<cv::Mat> planes_, lab_planes_;  // reused feature buffers
+  cv::Mat gray_, lab_, lab_cells_;
+};
+
+}  // namespace
+
+void ScaleFilterConfig::validate(std::string_view prefix) const {
+  detail::require_in_range(prefix, "number_of_scales", number_of_scales, 1, 65);
+  if (number_of_scales % 2 == 0) {
+    throw std::invalid_argument(detail::key_name(prefix, "number_of_scales") + " = " + std::to_string(number_of_scales) +
+                                " must be odd (the middle scale is the current one)");
+  }
+  detail::require_above(prefix, "scale_step", scale_step, 1.0, 1.5);
+  detail::require_above(prefix, "sigma_factor", sigma_factor, 0.0, 10.0);
+  detail::require_above(prefix, "lambda", lambda, 0.0, 1.0);
+  detail::require_above(prefix, "learning_rate", learning_rate, 0.0, 1.0);
+  detail::require_in_range(prefix, "model_area_px", model_area_px, 64.0, 4096.0);
+  detail::require_above(prefix, "min_scale", min_scale, 0.0, 1.0);
+  detail::require_in_range(prefix, "max_scale", max_scale, 1.0, 100.0);
+}
+
+void KcfConfig::validate(std::string_view prefix) const {
+  detail::require_in_range(prefix, "cell_size_px", cell_size_px, 1, 16);
+  detail::require_in_range(prefix, "padding", padding, 0.0, 5.0);
+  detail::require_in_range(prefix, "template_size_px", template_size_px, 32.0, 512.0);
+  detail::require_above(prefix, "kernel_sigma", kernel_sigma, 0.0, 10.0);
+  detail::require_above(prefix, "lambda", lambda, 0.0, 1.0);
+  detail::require_above(prefix, "interp_factor", interp_factor, 0.0, 1.0);
+  detail::require_above(prefix, "output_sigma_factor", output_sigma_factor, 0.0, 1.0);
+  scale.validate(detail::key_name(prefix, "scale"));
+}
+
+std::unique_ptr<Tracker> make_kcf_tracker(const KcfConfig& config) { return std::make_unique<Kcf>(config); }
+
+}  // namespace superion::vision

@@ -1,0 +1,53 @@
+#pragma once
+// DSST's scale filter (Danelljan et al., BMVC 2014, sec. 3): a one-dimensional correlation filter
+// over S scale samples of the target, each a fHOG vector of the target resampled to a fixed model
+// size. Internal to our KCF.
+#include <opencv2/core.hpp>
+
+#include <vector>
+
+#include "superion/vision/kcf.h"
+
+namespace superion::vision::detail {
+
+class ScaleFilter {
+ public:
+  explicit ScaleFilter(const ScaleFilterConfig& config) : config_(config) {}
+
+  // `frame` is 8-bit grey or BGR (the samples are made grey).
+  // Learns the first model at `centre` with the box `target_size` (frame px) of scale 1.
+  void init(const cv::Mat& frame, const cv::Point2d& centre, const cv::Size2d& target_size);
+  // The scale (relative to init's box) that best explains the target at `centre`, given `scale`,
+  // the current one; clamped to the allowed range.
+  [[nodiscard]] double estimate(const cv::Mat& frame, const cv::Point2d& centre, double scale);
+  // Interpolates the model towards the sample at `centre` and `scale` (on the frame of the last
+  // estimate when they are the same: its sample is reused).
+  void learn(const cv::Mat& frame, const cv::Point2d& centre, double scale);
+
+ private:
+  // The S scale samples' features, one column each (d x S, CV_32F), weighted by a Hann window over
+  // the scales, transformed row by row (DFT over the scale axis).
+  // The result is a view of spectra_, valid until the next call.
+  const cv::Mat& sample_spectra(const cv::Mat& frame, const cv::Point2d& centre, double scale);
+
+  ScaleFilterConfig config_;
+  cv::Size2d base_size_;     // init's box, frame px
+  cv::Size model_size_;      // px every scale sample is resampled to
+  cv::Mat factors_;          // 1 x S, a^n
+  cv::Mat window_;           // 1 x S Hann weights
+  cv::Mat labels_spectrum_;  // 1 x S complex, DFT of the Gaussian label centred on the middle scale
+  cv::Mat numerator_;        // d x S complex, A = conj(G) . F (eq. 5a)
+  cv::Mat denominator_;      // 1 x S complex, B = sum_l conj(F^l) . F^l (eq. 5b)
+  double min_scale_ = 1.0, max_scale_ = 1.0;
+  // Buffers reused from frame to frame: the d x S matrices exceed glibc's mmap threshold, and
+  // allocating them per call costs page faults every frame.
+  cv::Mat features_, spectra_, sample_, lab_cells_;
+  std::vector<cv::Mat> planes_, lab_planes_;
+  // The last estimate's sample: learn() at the same centre and scale (the scale did not change)
+  // reuses it instead of sampling the same window again.
+  cv::Mat last_sample_;
+  cv::Point2d last_centre_;
+  double last_scale_ = 0.0;
+};
+
+}  // namespace superion::vision::detail

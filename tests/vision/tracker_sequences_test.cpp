@@ -1,0 +1,159 @@
+// One suite for every tracker and for DAT with every tracker: the same generated sequences — a
+// textured patch moving, growing and shrinking, and partly occluded, on a textured background —
+// and IoU thresholds a tracker that stays put, drifts or ignores scale fails.
+#include <gtest/gtest.h>
+#include <opencv2/imgproc.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "superion/vision/target_tracker.h"
+#include "superion/vision/track_metrics.h"
+#include "superion/vision/tracker_factory.h"
+#include "synthetic_scene.h"
+
+namespace superion::vision {
+namespace {
+
+// A patch of side `side(k)` centred at `centre(k)`, optionally with an occluder over its left part.
+struct Sequence {
+  cv::Mat background, texture;  // texture: the target at 2x, resized per frame
+  int frames = 40;
+  double (*side)(int) = nullptr;
+  cv::Point2d (*centre)(int) = nullptr;
+  bool occluded = false;
+
+  cv::Rect2d truth(int k) const {
+    const double s = side(k);
+    const cv::Point2d c = centre(k);
+    return {std::round(c.x - 0.5 * s), std::round(c.y - 0.5 * s), std::round(s), std::round(s)};
+  }
+  cv::Mat frame(int k) const {
+    const cv::Rect2d box = truth(k);
+    cv::Mat patch;
+    cv::resize(texture, patch, cv::Size{int(box.width), int(box.height)}, 0, 0, cv::INTER_AREA);
+    cv::Mat f = testing::paste(background, patch, box.tl());
+    if (occluded && k >= 15 && k < 23) {  // a flat grey board over the left 45 % of the target
+      cv::rectangle(f, cv::Rect2d{box.x - 10, box.y - 10, 0.45 * box.width + 10, box.height + 20}, cv::Scalar(120, 110, 100),
+                    cv::FILLED);
+    }
+    return f;
+  }
+};
+
+Sequence make_sequence(double (*side)(int), cv::Point2d (*centre)(int), bool occluded) {
+  return {testing::textured_image({360, 270}, 81), testing::textured_image({140, 140}, 82, 90), 40, side, centre, occluded};
+}
+
+// What the suite drives: a plain tracker or DAT, started on frame 0's box.
+class Runner {
+ public:
+  explicit Runner(const std::string& name) {
+    if (name.rfind("dat-", 0) == 0) {
+      TargetTrackerConfig c;
+      c.tracker = name.substr(4);
+      dat_ = std::make_unique<TargetTracker>(c);
+    } else {
+      tracker_ = std::move(make_tracker(name)).value();
+    }
+  }
+  bool start(const cv::Mat& frame, const cv::Rect2d& box) {
+    return dat_ ? dat_->start(frame, box).is_ok() : tracker_->init(frame, box).is_ok();
+  }
+  cv::Rect2d step(const cv::Mat& frame) {  // empty when the target is not reported
+    if (dat_) {
+      const TrackFrame r = dat_->process(frame);
+      return r.has_target() ? r.box : cv::Rect2d{};
+    }
+    const Result<TrackerUpdate> u = tracker_->update(frame);
+    return u && u.value().ok ? u.value().box : cv::Rect2d{};
+  }
+
+ private:
+  std::unique_ptr<Tracker> tracker_;
+  std::unique_ptr<TargetTracker> dat_;
+};
+
+struct Scores {
+  std::vector<double> iou;
+  std::vector<double> centre_error;
+};
+
+Scores run(const std::string& name, const Sequence& seq) {
+  Runner runner(name);
+  Scores s;
+  EXPECT_TRUE(runner.start(seq.frame(0), seq.truth(0)));
+  for (int k = 1; k < seq.frames; ++k) {
+    const cv::Rect2d box = runner.step(seq.frame(k));
+    s.iou.push_back(iou(box, seq.truth(k)));
+    s.centre_error.push_back(box.area() > 0 ? center_error_px(box, seq.truth(k)) : 1e9);
+  }
+  return s;
+}
+
+double mean(const std::vector<double>& v, std::size_t from = 0) {
+  double sum = 0.0;
+  for (std::size_t i = from; i < v.size(); ++i) sum += v[i];
+  return sum / double(v.size() - from);
+}
+
+struct TrackerCase {
+  std::string name;
+  bool estimates_scale;
+};
+
+class TrackerSequences : public ::testing::TestWithParam<TrackerCase> {};
+
+TEST_P(TrackerSequences, FollowsAMovingPatch) {
+  const Sequence seq = make_sequence([](int) { return 60.0; },
+                                     [](int k) { return cv::Point2d{90 + 4.0 * k, 90 + 1.5 * k + 12 * std::sin(k / 4.0)}; }, false);
+  const Scores s = run(GetParam().name, seq);
+  EXPECT_GT(mean(s.iou), 0.75) << GetParam().name;
+  EXPECT_GT(*std::min_element(s.iou.begin(), s.iou.end()), 0.5) << GetParam().name;
+}
+
+TEST_P(TrackerSequences, FollowsAGrowingAndShrinkingPatch) {
+  // Side 50 -> 86 -> 50 px over 40 frames while drifting right.
+  const Sequence seq = make_sequence([](int k) { return 50.0 + 36.0 * std::sin(CV_PI * k / 39.0); },
+                                     [](int k) { return cv::Point2d{150 + 2.0 * k, 130}; }, false);
+  const Scores s = run(GetParam().name, seq);
+  std::vector<double> errors = s.centre_error;
+  std::nth_element(errors.begin(), errors.begin() + errors.size() / 2, errors.end());
+  EXPECT_LT(errors[errors.size() / 2], 8.0) << "median centre error";  // a fixed-size box may lose it at the ends
+  if (GetParam().estimates_scale) {
+    for (std::size_t i = 0; i < s.centre_error.size(); ++i) EXPECT_LT(s.centre_error[i], 12.0) << "frame " << i + 1;
+    EXPECT_GT(mean(s.iou), 0.7) << GetParam().name;
+    EXPECT_GT(s.iou[18], 0.6) << "largest size";  // a fixed 50 px box scores (50/86)^2 = 0.34 here
+  }
+}
+
+TEST_P(TrackerSequences, RecoversFromAPartialOcclusion) {
+  const Sequence seq = make_sequence([](int) { return 64.0; }, [](int k) { return cv::Point2d{100 + 3.0 * k, 120 + 1.0 * k}; },
+                                     true);
+  const Scores s = run(GetParam().name, seq);
+  EXPECT_GT(mean(s.iou, 25), 0.65) << GetParam().name << ": after the occlusion";
+  EXPECT_GT(mean(s.iou, 0), 0.5) << GetParam().name;
+}
+
+std::vector<TrackerCase> all_cases() {
+  std::vector<TrackerCase> cases;
+  for (const std::string& name : tracker_names()) {
+    const bool scale = name == "kcf" || name == "opencv-csrt";
+    cases.push_back({name, scale});
+    cases.push_back({"dat-" + name, scale});
+  }
+  return cases;
+}
+
+INSTANTIATE_TEST_SUITE_P(AllTrackers, TrackerSequences, ::testing::ValuesIn(all_cases()),
+                         [](const ::testing::TestParamInfo<TrackerCase>& param_info) {
+                           std::string name = param_info.param.name;
+                           for (char& c : name) c = std::isalnum(static_cast<unsigned char>(c)) ? c : '_';
+                           return name;
+                         });
+
+}  // namespace
+}  // namespace superion::vision
