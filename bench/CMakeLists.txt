@@ -10,7 +10,8 @@ add_custom_target(bench-bus
   USES_TERMINAL
   COMMENT "bus image stream benchmark (two processes, loopback)")
 add_subdirectory(record)
-add_custom_target(bench DEPENDS bench-bus bench-record)
+add_subdirectory(engine)
+add_custom_target(bench DEPENDS bench-bus bench-record bench-engine-latency)
 
 add_subdirectory(vision)
 add_subdirectory(recognition)

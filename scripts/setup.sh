@@ -12,7 +12,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   libncurses-dev libyaml-cpp-dev libsqlite3-dev sqlite3 libzstd-dev
   libcli11-dev libspdlog-dev libfmt-dev
-  iproute2 tmux
+  iproute2 tmux openssl
 )
 
 # Node.js and npm run the independent bag reader test; machines of this kind usually have them.

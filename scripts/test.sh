@@ -1,11 +1,29 @@
 #!/usr/bin/env bash
 # README command 2: install what is missing, build, and run the whole test suite.
 # Exits non-zero when any test fails.
+# With --hardening (or SUPERION_HARDENING=1) it then runs the hardening checks of docs/hardening.md: the whole
+# suite again under AddressSanitizer + UBSan (scripts/test-sanitizers.sh, build-asan/) and every
+# fuzz target for ${SUPERION_FUZZ_SECONDS:-60} s (scripts/fuzz.sh, build-fuzz/); each part's time is
+# printed at the end.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
+hardening=false
+# Not yet part of CI (.ci/run): the sanitizer build and suite are not measured to fit its time.
+if [ "${SUPERION_HARDENING:-}" = 1 ] || [ "${1:-}" = --hardening ]; then hardening=true; fi
 "$root/scripts/setup.sh"
+t0=$SECONDS
 "$root/scripts/build.sh" -DSUPERION_BUILD_TESTS=ON
 build=${SUPERION_BUILD_DIR:-$root/build}
 # DDS on loopback only: tests never inherit a deployment's configuration.
 unset CYCLONEDDS_URI
 ctest --test-dir "$build" --output-on-failure --parallel "$(nproc)" --timeout 300
+times="test suite: $((SECONDS - t0)) s"
+if $hardening; then
+  t1=$SECONDS
+  "$root/scripts/test-sanitizers.sh"
+  times+=", sanitizer suite: $((SECONDS - t1)) s"
+  t2=$SECONDS
+  "$root/scripts/fuzz.sh" "${SUPERION_FUZZ_SECONDS:-60}"
+  times+=", fuzzing: $((SECONDS - t2)) s"
+fi
+echo "test: passed ($times)"

@@ -6,7 +6,7 @@ pkg_check_modules(ZSTD REQUIRED IMPORTED_TARGET libzstd)
 
 # The .msg twins of superion's own types, compiled in for the bags' message_definitions.
 set(SUPERION_MSG_NAMES CommandAck Heartbeat IbvsState ImageBox ImagePoint OperatorCommand PipelineRate
-                       RecognitionState TrackState VehicleNavigation)
+                       RecognitionState TrackState VehicleNavigation GoalDescriptor Bool6Axis BodyVelocityReq)
 set(SUPERION_MSG_DEFINITIONS "")
 foreach(name ${SUPERION_MSG_NAMES})
   set(file ${PROJECT_SOURCE_DIR}/docs/msg/${name}.msg)

@@ -1,9 +1,11 @@
-# The engine: configuration (unit), and the whole system on the simulated world (processes,
-# domains 80..89).
-add_executable(superion_engine_tests engine_config_test.cpp engine_process_test.cpp)
-target_include_directories(superion_engine_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
-target_link_libraries(superion_engine_tests PRIVATE superion::runtime superion::transport superion::warnings
-                      GTest::gtest_main GTest::gmock Threads::Threads)
+# The engine: configuration (unit), its inputs in process (domains 100..104), and the whole system
+# on the simulated world (processes, domains 80..89).
+add_executable(superion_engine_tests engine_config_test.cpp engine_inputs_test.cpp engine_process_test.cpp
+               operator_guard_test.cpp)
+target_include_directories(superion_engine_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/support
+                           ${PROJECT_SOURCE_DIR}/engine/runtime/src)
+target_link_libraries(superion_engine_tests PRIVATE superion::runtime superion::transport superion::bag superion::sim
+                      superion::warnings GTest::gtest_main GTest::gmock Threads::Threads opencv_imgcodecs)
 target_compile_definitions(superion_engine_tests PRIVATE SUPERION_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                            SUPERION_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}")
 add_dependencies(superion_engine_tests superion-engine superion-sim superion-demo)

@@ -23,7 +23,7 @@ TEST(EngineConfig, TheSimulationConfigurationLoads) {
   const EngineConfig c = load_engine_config(std::string{SUPERION_SOURCE_DIR} + "/config/sim.yaml");
   EXPECT_TRUE(c.auv);
   EXPECT_TRUE(c.hrov);
-  EXPECT_EQ(c.auv_config.dat.tracker, "opencv-csrt");
+  EXPECT_EQ(c.auv_config.dat.tracker, "kcf");
   EXPECT_DOUBLE_EQ(c.auv_config.ibvs.desired.width_fraction, 0.2);
   EXPECT_EQ(c.hrov_config.model, "amphora");
 }
@@ -46,10 +46,25 @@ TEST(EngineConfig, OutOfRangeValuesNameTheKey) {
   EXPECT_THAT(error_of("auv: {control_rate_hz: -1}\n"), HasSubstr("auv.control_rate_hz"));
   EXPECT_THAT(error_of("auv: {dat: {phog_loss_threshold: 7}}\n"), HasSubstr("auv.dat.phog_loss_threshold"));
   EXPECT_THAT(error_of("auv: {camera: {source: usb}}\n"), HasSubstr("auv.camera.source"));
+  EXPECT_THAT(error_of("auv: {camera: {source: folder, folder: /nonexistent/frames}}\n"), HasSubstr("auv.camera.folder: '/nonexistent/frames' is not a folder"));
   EXPECT_THAT(error_of("auv: {preview: {jpeg_quality: 0}}\n"), HasSubstr("auv.preview.jpeg_quality"));
   EXPECT_THAT(error_of("engine: {roles: [boat]}\n"), HasSubstr("engine.roles"));
   EXPECT_THAT(error_of("engine: {}\n"), HasSubstr("at least one of auv, hrov"));
   EXPECT_THAT(error_of("auv: [1, 2\n"), HasSubstr("not valid YAML"));
+}
+
+TEST(EngineConfig, TheVehicleExampleLoadsAndItsCalibrationReads) {
+  const EngineConfig c = load_engine_config(std::string{SUPERION_SOURCE_DIR} + "/config/vehicle-example.yaml");
+  EXPECT_EQ(c.auv_config.camera.source, "video");
+  EXPECT_EQ(c.auv_config.vehicle_interface.kind, "cola2");
+  EXPECT_EQ(c.auv_config.velocity_topic, "rt/superion/auv/controller/body_velocity_req");
+  EXPECT_TRUE(c.auv_config.vehicle_interface.disable_axis[3] && c.auv_config.vehicle_interface.disable_axis[4]);
+  EXPECT_EQ(c.hrov_config.cloud.source, "stereo");
+  EXPECT_EQ(c.hrov_config.cloud.stereo.num_disparities, 128);
+  auto calibration = drivers::load_stereo_calibration(c.hrov_config.cloud.calibration);
+  ASSERT_TRUE(calibration) << calibration.error();
+  EXPECT_TRUE(calibration.value().needs_rectification());
+  EXPECT_TRUE(drivers::StereoCloudMaker::create(calibration.value(), c.hrov_config.cloud.stereo));
 }
 
 }  // namespace

@@ -11,6 +11,7 @@
 #include "child_process.h"
 #include "superion/transport/participant.h"
 #include "superion/transport/reader.h"
+#include "superion/transport/stamps.h"
 #include "superion/transport/topics.h"
 #include "superion/transport/writer.h"
 
@@ -196,6 +197,35 @@ TEST(EngineSystem, KillingTheEngineMidServoStopsTheVehicle) {
   const auto after = wait_for(nav, 5s);
   ASSERT_TRUE(after);
   EXPECT_LT(speed(*after), std::max(0.01, 0.1 * at_kill)) << "still moving 4 s after the engine died";
+}
+
+TEST(EngineSystem, TheSimulatedVehicleFollowsACola2BodyVelocityRequest) {
+  constexpr int kDomain = 83;
+  auto sim = std::make_unique<ChildProcess>(std::vector<std::string>{bin("superion-sim"), "-d", std::to_string(kDomain), "--no-hrov"});
+  transport::Participant p(kDomain, "engine_process_test");
+  transport::Writer<msg::BodyVelocityReq> requests(p, transport::topics::kAuvBodyVelocityRequest, transport::Qos::sensor(4));
+  transport::Reader<msg::VehicleNavigation> nav(p, transport::topics::kAuvNavigation, transport::Qos::sensor(4));
+  ASSERT_TRUE(requests.wait_for_readers(1, 30s)) << "the simulator does not read body velocity requests";
+  const auto send_for = [&](double surge, bool surge_disabled, std::chrono::milliseconds how_long) {
+    const auto until = std::chrono::steady_clock::now() + how_long;
+    while (std::chrono::steady_clock::now() < until) {
+      msg::BodyVelocityReq r;
+      r.header = {transport::to_time_msg(transport::now_ns()), "base_link"};
+      r.goal = {"engine_process_test", 10};
+      r.twist.linear.x = surge;
+      r.disable_axis.x = surge_disabled;
+      r.disable_axis.roll = r.disable_axis.pitch = true;
+      EXPECT_TRUE(requests.write(r));
+      std::this_thread::sleep_for(50ms);
+    }
+  };
+  send_for(0.3, false, 3s);
+  const auto moving = wait_for<msg::VehicleNavigation>(nav, 2s, [](const msg::VehicleNavigation& n) { return n.velocity.linear.x > 0.1; });
+  EXPECT_TRUE(moving) << "the vehicle did not surge on a body velocity request";
+  send_for(0.3, true, 4s);  // the same request with surge disabled: the vehicle stops
+  const auto stopped = wait_for(nav, 2s);
+  ASSERT_TRUE(stopped);
+  EXPECT_LT(stopped->velocity.linear.x, 0.05);
 }
 
 }  // namespace

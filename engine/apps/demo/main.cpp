@@ -16,6 +16,7 @@
 #include <filesystem>
 #include <iostream>
 #include <optional>
+#include <set>
 #include <thread>
 
 #include "superion/transport/dds_config.h"
@@ -173,6 +174,7 @@ class Operator {
     const auto servo_deadline = std::min(deadline, servo_start + 30s);
     bool below = false;
     Clock::time_point below_since;
+    std::set<std::int64_t> frames_commanded;
     while (Clock::now() < servo_deadline) {
       ibvs_.wait(200ms);
       check_grasp_before_confirm(s);
@@ -180,7 +182,10 @@ class Operator {
       ibvs_.take(states, 64);
       for (const auto& x : states) {
         if (!std::isfinite(x.data.error_norm)) continue;
+        // The first state of a frame is its own step; a later one with the same stamp is a
+        // watchdog repeat of that frame's features, not a frame -> command latency.
         const std::int64_t frame_ns = transport::to_ns(x.data.header.stamp);
+        if (!frames_commanded.insert(frame_ns).second) continue;
         s.frame_to_command_ms.push_back(static_cast<double>(x.info.receive_timestamp_ns - frame_ns) / 1e6);
       }
       if (states.empty()) continue;

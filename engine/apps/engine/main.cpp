@@ -3,8 +3,12 @@
 #include <CLI/CLI.hpp>
 #include <spdlog/spdlog.h>
 
+#include <pthread.h>
+#include <sched.h>
+
 #include <atomic>
 #include <csignal>
+#include <cstring>
 #include <iostream>
 
 #include "superion/runtime/engine.h"
@@ -36,6 +40,17 @@ int main(int argc, char** argv) {
       config.hrov = role == "hrov" || role == "both";
     }
     if (domain < 0) domain = superion::transport::default_domain_id();
+    if (config.realtime_priority > 0) {
+      // Before any thread exists: every thread (DDS's, the pipelines') inherits the policy.
+      sched_param sp{};
+      sp.sched_priority = config.realtime_priority;
+      if (const int rc = pthread_setschedparam(pthread_self(), SCHED_FIFO, &sp); rc != 0) {
+        spdlog::warn("engine.realtime_priority {}: not applied ({}); running at normal priority", config.realtime_priority,
+                     std::strerror(rc));
+      } else {
+        spdlog::info("SCHED_FIFO priority {}", config.realtime_priority);
+      }
+    }
     spdlog::info("DDS domain {}: {}", domain, superion::transport::effective_dds_config().describe());
     superion::transport::Participant participant(domain, config.name);
     superion::runtime::Engine engine(config, participant);

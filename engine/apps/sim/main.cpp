@@ -1,6 +1,8 @@
 // superion-sim: the simulated world on the bus, with the topics of real hardware. The AUV: a
 // vehicle that follows rt/superion/auv/cmd_vel (refusing commands older than its timeout), its
-// downward camera over a textured seabed with a target, its altimeter and navigation. The H-ROV:
+// downward camera over a textured seabed with a target, its altimeter and navigation. Commands
+// come as TwistStamped on rt/superion/auv/cmd_vel or as COLA2 body velocity requests on
+// rt/superion/auv/controller/body_velocity_req. The H-ROV:
 // stereo-like clouds of a library model on the seabed, and navigation. Ground truth for tests and
 // the demo goes on rt/superion/sim/*.
 #include <CLI/CLI.hpp>
@@ -90,7 +92,11 @@ void run_auv(const Options& o, transport::Participant& p) {
   transport::Writer<msg::VehicleNavigation> nav_writer(p, transport::topics::kAuvNavigation, transport::Qos::sensor(2));
   transport::Writer<msg::Range> altitude_writer(p, transport::topics::kAuvAltitude, transport::Qos::sensor(2));
   transport::Writer<msg::TrackState> truth_writer(p, "rt/superion/sim/auv_target", transport::Qos::sensor(2));
+  // The vehicle takes either form of command: a stamped twist, or a COLA2 body velocity request
+  // (a disabled axis holds zero: the simulated vehicle has no other controller).
   transport::Reader<msg::TwistStamped> cmd_reader(p, transport::topics::kAuvVelocityCommand, transport::Qos::sensor(4));
+  transport::Reader<msg::BodyVelocityReq> cola2_reader(p, transport::topics::kAuvBodyVelocityRequest, transport::Qos::sensor(4));
+  std::vector<transport::Sample<msg::BodyVelocityReq>> requests;
 
   const double physics_dt = 0.02;
   const auto start_time = Clock::now();
@@ -108,6 +114,16 @@ void run_auv(const Options& o, transport::Participant& p) {
       v << tw.linear.x, tw.linear.y, tw.linear.z, tw.angular.x, tw.angular.y, tw.angular.z;
       const double stamp = c.data.header.stamp.sec + c.data.header.stamp.nanosec * 1e-9;
       vehicle.command(v, stamp);
+    }
+    requests.clear();
+    cola2_reader.take(requests);
+    for (const auto& r : requests) {
+      const auto& tw = r.data.twist;
+      const auto& d = r.data.disable_axis;
+      sim::Twist6 v;
+      v << (d.x ? 0.0 : tw.linear.x), (d.y ? 0.0 : tw.linear.y), (d.z ? 0.0 : tw.linear.z), (d.roll ? 0.0 : tw.angular.x),
+          (d.pitch ? 0.0 : tw.angular.y), (d.yaw ? 0.0 : tw.angular.z);
+      vehicle.command(v, r.data.header.stamp.sec + r.data.header.stamp.nanosec * 1e-9);
     }
     vehicle.step(physics_dt, now_wall);
     if (t >= next_nav) {

@@ -182,6 +182,9 @@ Result<std::unique_ptr<BagReader>> BagReader::open(const std::filesystem::path& 
       fs.message_count += static_cast<std::uint64_t>(counts.int64(1));
     }
     if (rc != SQLITE_DONE) return f.db.error("counting messages (the file may be damaged)");
+    // Receive times are ns since the epoch: a negative one is damage, and refusing it keeps
+    // hi - lo and start + duration below are within int64.
+    if (fs.message_count > 0 && lo < 0) return Status::error(path + ": messages with a negative timestamp (the file is damaged)");
     fs.starting_time_ns = lo;
     fs.duration_ns = hi - lo;
     f.start_ns = lo;

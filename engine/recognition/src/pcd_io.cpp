@@ -204,6 +204,12 @@ Result<PcdPoints> parse_pcd(const std::string& bytes) {
   if (h.data == "ascii") {
     std::size_t values_per_point = 0;
     for (const auto& f : h.fields) values_per_point += static_cast<std::size_t>(f.count);
+    // Every value takes a character and a separator: refuse counts the data cannot hold before
+    // allocating for them (a few header bytes could otherwise ask for gigabytes).
+    if (n * values_per_point > available / 2 + 1) {
+      return R::error("PCD ascii data ends early: " + std::to_string(available) + " bytes for " + std::to_string(n) +
+                      " points of " + std::to_string(values_per_point) + " values");
+    }
     out.points.reserve(n);
     std::size_t pos = h.body;
     std::vector<double> values(values_per_point);
@@ -239,6 +245,11 @@ Result<PcdPoints> parse_pcd(const std::string& bytes) {
     std::memcpy(&compressed, body, 4);
     std::memcpy(&uncompressed, body + 4, 4);
     if (compressed > available - 8) return R::error("PCD binary_compressed data is truncated");
+    // LZF expands at most 88-fold (3 bytes: a back reference of 264); refuse more before allocating.
+    if (std::uint64_t{uncompressed} > std::uint64_t{compressed} * 88 + 32) {
+      return R::error("PCD binary_compressed: " + std::to_string(compressed) + " bytes cannot hold " +
+                      std::to_string(uncompressed) + " uncompressed");
+    }
     if (uncompressed != record * n) {
       return R::error("PCD binary_compressed: " + std::to_string(uncompressed) + " bytes uncompressed, " +
                       std::to_string(record * n) + " expected");

@@ -174,6 +174,13 @@ Result<Mesh> parse_ply(const std::string& bytes) {
     const bool is_vertex = e.name == "vertex";
     const bool is_face = e.name == "face";
     int xyz[3] = {-1, -1, -1};
+    // An element without properties stores nothing; one with properties takes at least a byte
+    // (binary) or a character (ascii) per item: refuse absurd counts before allocating or looping.
+    if (e.properties.empty() && !is_vertex) continue;
+    if (e.count > bytes.size() - body) {
+      return Result<Mesh>::error("PLY body ends early: too short for " + std::to_string(e.count) + " '" + e.name +
+                                 "' elements");
+    }
     if (is_vertex) {
       for (std::size_t k = 0; k < e.properties.size(); ++k) {
         const auto& name = e.properties[k].name;
@@ -182,10 +189,6 @@ Result<Mesh> parse_ply(const std::string& bytes) {
         if (name == "z") xyz[2] = static_cast<int>(k);
       }
       if (xyz[0] < 0 || xyz[1] < 0 || xyz[2] < 0) return Result<Mesh>::error("PLY vertex element lacks x, y or z");
-      // A binary body must hold at least the fixed-size part: refuse absurd counts before allocating.
-      if (binary && e.count > bytes.size()) {
-        return Result<Mesh>::error("PLY body ends early: too short for " + std::to_string(e.count) + " vertices");
-      }
       mesh.vertices.reserve(e.count);
       vertex_count = e.count;
     }
@@ -213,7 +216,8 @@ Result<Mesh> parse_ply(const std::string& bytes) {
         for (int j = 0; j < count; ++j) {
           double id = 0.0;
           if (!reader.read(p.type, id)) return Result<Mesh>::error("PLY body ends early in a face list");
-          ids[static_cast<std::size_t>(j)] = static_cast<int>(id);
+          // Out of int's range (or NaN) is no vertex; the cast would be undefined.
+          ids[static_cast<std::size_t>(j)] = id >= 0.0 && id <= 2147483647.0 ? static_cast<int>(id) : -1;
         }
         if (!is_face || (p.name != "vertex_indices" && p.name != "vertex_index")) continue;
         for (int id : ids) {

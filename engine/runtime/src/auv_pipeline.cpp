@@ -1,12 +1,13 @@
 #include "auv_pipeline.h"
 
-#include <opencv2/imgproc.hpp>
-
 #include <deque>
 
+#include "bag_sources.h"
+#include "preview_publisher.h"
+#include "sensor_input.h"
 #include "superion/servo/ibvs_controller.h"
-#include "superion/transport/image_conversions.h"
 #include "superion/vision/target_tracker.h"
+#include "vehicle_output.h"
 #include "wire_mapping.h"
 
 namespace superion::runtime {
@@ -17,29 +18,6 @@ struct BufferedFrame {
   std::int64_t stamp_ns = 0;
 };
 
-Result<cv::Mat> to_bgr(const msg::Image& image) {
-  auto mat = transport::from_image_msg(image);
-  if (!mat) return mat;
-  cv::Mat out;
-  const std::string& e = image.encoding;
-  if (e == "bgr8" || e == "8UC3") return mat;
-  if (e == "rgb8") {
-    cv::cvtColor(mat.value(), out, cv::COLOR_RGB2BGR);
-  } else if (e == "bgra8" || e == "8UC4") {
-    cv::cvtColor(mat.value(), out, cv::COLOR_BGRA2BGR);
-  } else if (e == "rgba8") {
-    cv::cvtColor(mat.value(), out, cv::COLOR_RGBA2BGR);
-  } else if (e == "mono8" || e == "8UC1") {
-    cv::cvtColor(mat.value(), out, cv::COLOR_GRAY2BGR);
-  } else if (e == "mono16" || e == "16UC1") {
-    mat.value().convertTo(out, CV_8U, 1.0 / 257.0);
-    cv::cvtColor(out, out, cv::COLOR_GRAY2BGR);
-  } else {
-    return Result<cv::Mat>::error("camera: encoding " + e + " is not a camera image");
-  }
-  return out;
-}
-
 }  // namespace
 
 struct AuvPipeline::Impl {
@@ -47,22 +25,23 @@ struct AuvPipeline::Impl {
   const AuvConfig& cfg;
   transport::WaitSet waitset;
   Inbox inbox;
-  transport::Reader<msg::Image> camera;
+  std::unique_ptr<transport::Reader<msg::Image>> camera;      // source dds
+  std::unique_ptr<SensorInput<drivers::Frame>> camera_input;  // video, folder, bag
   transport::Reader<msg::Range> altitude;
   transport::Writer<msg::TrackState> track_writer;
   transport::Writer<msg::IbvsState> ibvs_writer;
-  transport::Writer<msg::TwistStamped> velocity_writer;
-  transport::Writer<msg::CompressedImage> preview_writer;
+  VehicleOutput vehicle;
+  PreviewPublisher preview;
   vision::TargetTracker tracker;
   servo::IbvsController ibvs;
   std::deque<BufferedFrame> frames;
   std::optional<vision::TrackFrame> last_track;
-  std::int64_t last_track_stamp_ns = 0;
+  std::int64_t last_track_stamp_ns = 0;  // the frame's stamp: names it in messages and ROIs
+  double last_track_time_s = 0;          // when it was taken, on this clock: the features' age for IBVS
   std::optional<double> altitude_m;
   double altitude_received_s = -1e18;
   double last_frame_received_s = -1e18;
   double last_control_s = -1e18;
-  double last_preview_s = -1e18;
   RateMeter frame_meter, control_meter;
   std::mutex velocity_mutex;
 
@@ -71,16 +50,22 @@ struct AuvPipeline::Impl {
         cfg(c.config.auv_config),
         waitset(c.participant),
         inbox(&waitset),
-        camera(c.participant, cfg.camera.topic, transport::Qos::sensor(2)),
         altitude(c.participant, cfg.altitude_topic, transport::Qos::sensor(4)),
         track_writer(c.participant, transport::topics::kAuvTrackState, transport::Qos::state()),
         ibvs_writer(c.participant, transport::topics::kAuvIbvsState, transport::Qos::state()),
-        velocity_writer(c.participant, cfg.velocity_topic, transport::Qos::sensor(1)),
-        preview_writer(c.participant, transport::topics::kAuvPreview, transport::Qos::sensor(1)),
+        vehicle(c.participant, cfg),
+        preview(c, cfg),
         tracker(cfg.dat),
         ibvs(cfg.ibvs) {
-    waitset.attach(camera);
+    if (cfg.camera.source == "dds") {
+      camera = std::make_unique<transport::Reader<msg::Image>>(c.participant, cfg.camera.topic, transport::Qos::sensor(2));
+      waitset.attach(*camera);
+    }
     waitset.attach(altitude);
+  }
+  // The driver thread starts last, once everything it wakes exists.
+  void start_inputs() {
+    if (cfg.camera.source != "dds") camera_input = make_camera_input(ctx, waitset, cfg.camera);
   }
 
   msg::Header header(std::int64_t stamp_ns, const char* frame) const { return {to_time_msg(stamp_ns), frame}; }
@@ -90,11 +75,7 @@ struct AuvPipeline::Impl {
   void publish_velocity(const servo::Twist& requested, std::int64_t stamp_ns) {
     const std::lock_guard lock(velocity_mutex);
     const servo::Twist v = ctx.estop ? servo::Twist::Zero() : requested;
-    msg::TwistStamped t;
-    t.header = header(stamp_ns, "base_link");
-    t.twist.linear = {v[0], v[1], v[2]};
-    t.twist.angular = {v[3], v[4], v[5]};
-    if (Status s = velocity_writer.write(t); !s) ctx.report_error(s.message());
+    if (Status s = vehicle.publish(v, stamp_ns); !s) ctx.report_error(s.message());
   }
 
   void handle_commands() {
@@ -150,52 +131,50 @@ struct AuvPipeline::Impl {
     }
     last_track = started.value();
     last_track_stamp_ns = frame->stamp_ns;
+    last_track_time_s = cfg.camera.source == "bag" ? last_frame_received_s : static_cast<double>(frame->stamp_ns) * 1e-9;
     track_writer.write(to_track_state(started.value(), header(frame->stamp_ns, "camera")));
     const auto q = tracker.model_quality();
     ctx.ack(c, true, q.textured ? cv::format("target model: %d keypoints", q.keypoints)
                                 : std::string{"target accepted for tracking, but textureless: it cannot be re-detected"});
   }
 
-  void on_frame(const transport::Sample<msg::Image>& sample) {
-    auto bgr = to_bgr(sample.data);
-    if (!bgr) {
-      ctx.report_error("camera frame rejected: " + bgr.error());
-      return;
-    }
+  // A frame: DAT, then at once the IBVS step and its velocity command (the latency that matters),
+  // then the states; the preview is handed to its own thread. No copy of the frame is made here.
+  void on_frame(const cv::Mat& bgr, std::int64_t stamp) {
     frame_meter.tick();
-    const std::int64_t stamp = to_ns(sample.data.header.stamp) != 0 ? to_ns(sample.data.header.stamp) : sample.info.source_timestamp_ns;
     last_frame_received_s = wall_s();
-    frames.push_back({bgr.value(), stamp});
+    if (!frames.empty() && stamp < frames.back().stamp_ns) frames.clear();  // time went back: a looped bag, a restarted camera
+    frames.push_back({bgr, stamp});
     while (!frames.empty() && static_cast<double>(stamp - frames.front().stamp_ns) * 1e-9 > cfg.frame_buffer_s) frames.pop_front();
     if (tracker.started()) {
-      const vision::TrackFrame tf = tracker.process(bgr.value());
+      const vision::TrackFrame tf = tracker.process(bgr);
       if (!tf.note.empty() && !tf.has_target()) spdlog::debug("DAT: {}", tf.note);
       if (!tf.has_target()) ibvs.notify_target_lost();
       last_track = tf;
       last_track_stamp_ns = stamp;
+      // A recorded frame's stamp is of the trial, not of now: its age counts from its delivery.
+      last_track_time_s = cfg.camera.source == "bag" ? last_frame_received_s : static_cast<double>(stamp) * 1e-9;
+      control(stamp);
       track_writer.write(to_track_state(tf, header(stamp, "camera")));
-      control(stamp);  // the command follows the frame at once (latency), rate-limited below
     }
-    publish_preview(bgr.value(), stamp);
+    preview.offer(bgr, stamp);
   }
 
-  void publish_preview(const cv::Mat& bgr, std::int64_t stamp) {
-    if (cfg.preview_rate_hz <= 0) return;
-    const double now = wall_s();
-    if (now - last_preview_s < 1.0 / cfg.preview_rate_hz) return;
-    last_preview_s = now;
-    cv::Mat small;
-    const double scale = static_cast<double>(cfg.preview_width_px) / bgr.cols;
-    cv::resize(bgr, small, {}, scale, scale, cv::INTER_AREA);
-    auto jpeg = transport::to_compressed_msg(small, header(stamp, "camera"), cfg.preview_jpeg_quality);
-    if (jpeg) preview_writer.write(jpeg.value());
+  void on_message(const transport::Sample<msg::Image>& sample) {
+    auto bgr = image_to_bgr(sample.data);
+    if (!bgr) {
+      ctx.report_error("camera frame rejected: " + bgr.error());
+      return;
+    }
+    const std::int64_t stamp = to_ns(sample.data.header.stamp) != 0 ? to_ns(sample.data.header.stamp) : sample.info.source_timestamp_ns;
+    on_frame(bgr.value(), stamp);
   }
 
-  // One IBVS step on the newest track: at most control_rate_hz (a frame arriving early waits
-  // for the next step), and on a timer when frames stop (then with no features: zero velocity).
+  // One IBVS step on the newest track. A tracked frame steps at once (control(frame stamp));
+  // the watchdog steps when no step ran for a control period (control(0)): with frames older than
+  // max_frame_age_s it has no features, so the command is zero.
   void control(std::int64_t frame_stamp_ns) {
     const double now = wall_s();
-    if (now - last_control_s < 0.5 / cfg.control_rate_hz) return;
     last_control_s = now;
     control_meter.tick();
     if (ctx.estop && ibvs.engaged()) ibvs.disengage();
@@ -204,7 +183,7 @@ struct AuvPipeline::Impl {
     if (fresh && last_track && last_track->has_target()) {
       servo::FeatureObservation obs;
       for (std::size_t i = 0; i < 4; ++i) obs.corners_px[i] = {last_track->corners[i].x, last_track->corners[i].y};
-      obs.stamp_s = static_cast<double>(last_track_stamp_ns) * 1e-9;
+      obs.stamp_s = last_track_time_s;
       features = obs;
     }
     servo::DepthInput depth;
@@ -212,7 +191,10 @@ struct AuvPipeline::Impl {
     const servo::IbvsState st = ibvs.update(features, depth, now);
     const bool commanding = st.status == servo::ServoStatus::commanding && !ctx.estop;
     publish_velocity(commanding ? st.velocity : servo::Twist::Zero(), wall_ns());
-    ibvs_writer.write(to_ibvs_state(st, header(frame_stamp_ns != 0 ? frame_stamp_ns : wall_ns(), "camera")));
+    // Stamped with the frame whose features it used (the watchdog's repeat of a fresh frame too),
+    // so that a reader can tell the frame -> command latency; a step without features: now.
+    const std::int64_t state_stamp = frame_stamp_ns != 0 ? frame_stamp_ns : (features ? last_track_stamp_ns : wall_ns());
+    ibvs_writer.write(to_ibvs_state(st, header(state_stamp, "camera")));
     if (st.appearance_update && last_track && !frames.empty()) {
       if (Status s = tracker.update_model(frames.back().image, last_track->box); !s) {
         spdlog::info("appearance update refused: {}", s.message());
@@ -235,16 +217,20 @@ struct AuvPipeline::Impl {
           altitude_received_s = wall_s();
         }
       }
-      images.clear();
-      camera.take(images, 4);
-      // Only the newest frame is processed: a late frame is worth nothing to the servo loop.
-      if (!images.empty()) on_frame(images.back());
+      if (camera) {
+        images.clear();
+        camera->take(images, 4);
+        // Only the newest frame is processed: a late frame is worth nothing to the servo loop.
+        if (!images.empty()) on_message(images.back());
+      } else if (camera_input) {
+        if (auto f = camera_input->take()) on_frame(f->image, f->stamp_ns);
+      }
       if (wall_s() - last_control_s >= 1.0 / cfg.control_rate_hz) control(0);  // the watchdog tick
     }
   }
 };
 
-AuvPipeline::AuvPipeline(EngineContext& context) : impl_(std::make_unique<Impl>(context)) {}
+AuvPipeline::AuvPipeline(EngineContext& context) : impl_(std::make_unique<Impl>(context)) { impl_->start_inputs(); }
 AuvPipeline::~AuvPipeline() = default;
 Inbox& AuvPipeline::inbox() { return impl_->inbox; }
 void AuvPipeline::run() { impl_->run(); }

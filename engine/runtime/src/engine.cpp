@@ -6,6 +6,7 @@
 #include "auv_pipeline.h"
 #include "engine_context.h"
 #include "hrov_pipeline.h"
+#include "operator_guard.h"
 #include "superion/transport/validation.h"
 #include "wire_mapping.h"
 
@@ -17,6 +18,10 @@ struct Engine::Impl {
   std::unique_ptr<HrovPipeline> hrov;
   transport::Reader<msg::OperatorCommand> commands;
   transport::Writer<msg::Heartbeat> heartbeat;
+  transport::Reader<msg::Heartbeat> consoles;  // the consoles' heartbeats (operator presence)
+  CommandRateLimiter limiter;
+  OperatorPresence presence;
+  std::uint64_t watchdog_command_id = 0;
   // Commands already answered, by issuer and id: a repeated command (a retransmission, a console
   // that sends again) is answered again and never applied twice.
   std::map<std::pair<std::string, std::uint64_t>, std::pair<bool, std::string>> answered;
@@ -25,7 +30,10 @@ struct Engine::Impl {
   Impl(const EngineConfig& config, transport::Participant& participant)
       : ctx(config, participant),
         commands(participant, transport::topics::kOperatorCommand, transport::Qos::command()),
-        heartbeat(participant, transport::topics::kHeartbeat, transport::Qos::state()) {
+        heartbeat(participant, transport::topics::kHeartbeat, transport::Qos::state()),
+        consoles(participant, transport::topics::kHeartbeat, transport::Qos::state(8)),
+        limiter(config.max_commands_per_s),
+        presence(config.operator_timeout_s) {
     if (config.auv) auv = std::make_unique<AuvPipeline>(ctx);
     if (config.hrov) hrov = std::make_unique<HrovPipeline>(ctx);
   }
@@ -47,6 +55,8 @@ struct Engine::Impl {
       answered[key] = {ok, why};
       if (answered.size() > 4096) answered.erase(answered.begin());
     };
+    if (c.kind == K::engage_servo) presence.engaged(c.issuer);
+    if (c.kind == K::disengage_servo || c.kind == K::select_roi) presence.released();
     switch (c.kind) {
       case K::estop:
         // Latch first, then stop: every velocity published from now on is zero.
@@ -86,19 +96,58 @@ struct Engine::Impl {
     ctx.ack(c, false, "unknown command kind");
   }
 
+  // Everything waiting, e-stops first (an e-stop behind a flood is applied before the flood),
+  // then the rest in arrival order, each issuer within its rate.
   void command_loop() {
     std::vector<transport::Sample<msg::OperatorCommand>> batch;
+    std::vector<transport::Sample<msg::Heartbeat>> beats;
+    transport::WaitSet wake(ctx.participant);
+    wake.attach(commands);
+    wake.attach(consoles);
     std::uint64_t rejected_seen = 0;
+    auto next_report = std::chrono::steady_clock::now();
     while (!ctx.stopping) {
-      if (!commands.wait(std::chrono::milliseconds(200))) continue;
+      wake.wait(std::chrono::milliseconds(100));
+      const auto now = std::chrono::steady_clock::now();
+      beats.clear();
+      consoles.take(beats, 256);
+      for (const auto& b : beats) {
+        if (b.data.role == "console") presence.heard(b.data.process, now);
+      }
       batch.clear();
-      commands.take(batch, 256);
-      for (const auto& s : batch) dispatch(s.data);
+      while (commands.take(batch, 1024) > 0 && batch.size() < 8192) {
+      }
+      for (const auto& s : batch) {
+        if (s.data.kind == msg::CommandKind::estop) dispatch(s.data);
+      }
+      for (const auto& s : batch) {
+        if (s.data.kind == msg::CommandKind::estop) continue;
+        if (limiter.admit(s.data.issuer, now)) dispatch(s.data);
+      }
+      if (const auto silent = presence.silent(now)) disengage_for_silence(*silent);
       if (commands.rejected_count() != rejected_seen) {
         rejected_seen = commands.rejected_count();
         ctx.report_error("malformed operator command rejected: " + commands.last_rejection());
       }
+      if (now >= next_report) {
+        if (const auto flood = limiter.take_report()) ctx.report_error(*flood);
+        next_report = now + std::chrono::seconds(1);
+      }
     }
+  }
+
+  // The console that engaged servoing fell silent: the engine disengages on its own behalf.
+  void disengage_for_silence(const std::string& issuer) {
+    ctx.report_error("operator console '" + issuer + "' silent for more than " +
+                     std::to_string(ctx.config.operator_timeout_s) + " s: servoing disengaged");
+    if (!auv) return;
+    msg::OperatorCommand c;
+    c.issuer = "engine-operator-watchdog";
+    c.command_id = ++watchdog_command_id;
+    c.kind = msg::CommandKind::disengage_servo;
+    c.header.stamp = to_time_msg(wall_ns());
+    auv->inbox().push(c);
+    auv->publish_zero_velocity("operator silent");
   }
 
   void heartbeat_loop() {

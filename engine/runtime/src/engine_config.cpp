@@ -4,6 +4,7 @@
 
 #include "superion/servo/scenario_yaml.h"
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <set>
@@ -47,27 +48,110 @@ double positive(double v, const std::string& source, const std::string& key, dou
   return v;
 }
 
+std::filesystem::path path_of(const YAML::Node& n, const char* key, const std::string& source, const std::string& path,
+                              const std::filesystem::path& base) {
+  const std::filesystem::path f = get<std::string>(n, key, "", source, path);
+  return f.empty() || f.is_absolute() ? f : base / f;
+}
+
+drivers::StereoMatcherConfig parse_stereo(const YAML::Node& n, const std::string& source, const std::string& path) {
+  drivers::StereoMatcherConfig c;
+  if (!n) return c;
+  check_keys(n, source, path, {"min_disparity", "num_disparities", "block_size", "uniqueness_ratio", "speckle_window_size",
+                               "speckle_range", "max_depth_m"});
+  c.min_disparity = get<int>(n, "min_disparity", c.min_disparity, source, path);
+  c.num_disparities = get<int>(n, "num_disparities", c.num_disparities, source, path);
+  c.block_size = get<int>(n, "block_size", c.block_size, source, path);
+  c.uniqueness_ratio = get<int>(n, "uniqueness_ratio", c.uniqueness_ratio, source, path);
+  c.speckle_window_size = get<int>(n, "speckle_window_size", c.speckle_window_size, source, path);
+  c.speckle_range = get<int>(n, "speckle_range", c.speckle_range, source, path);
+  c.max_depth_m = get<double>(n, "max_depth_m", c.max_depth_m, source, path);
+  if (const std::string e = c.check(path); !e.empty()) throw std::invalid_argument(source + ": " + e);
+  return c;
+}
+
+// `allowed_sources`: the AUV camera takes images (video, folder, bag), the H-ROV clouds (folder,
+// stereo, bag).
 InputConfig parse_input(const YAML::Node& n, const InputConfig& defaults, const std::string& source,
-                        const std::string& path, const std::filesystem::path& base) {
+                        const std::string& path, const std::filesystem::path& base, const std::set<std::string>& allowed_sources) {
   InputConfig c = defaults;
   if (!n) return c;
-  check_keys(n, source, path, {"source", "topic", "uri", "folder", "rate_hz", "loop"});
+  check_keys(n, source, path, {"source", "topic", "uri", "right_uri", "folder", "calibration", "stereo", "bag", "bag_topic",
+                               "rate", "rate_hz", "loop", "publish", "retry_s"});
   c.source = get<std::string>(n, "source", c.source, source, path);
   c.topic = get<std::string>(n, "topic", c.topic, source, path);
   c.uri = get<std::string>(n, "uri", c.uri, source, path);
-  if (n["folder"]) {
-    const std::filesystem::path f = get<std::string>(n, "folder", "", source, path);
-    c.folder = f.is_absolute() ? f : base / f;
-  }
+  c.right_uri = get<std::string>(n, "right_uri", c.right_uri, source, path);
+  if (n["folder"]) c.folder = path_of(n, "folder", source, path, base);
+  if (n["calibration"]) c.calibration = path_of(n, "calibration", source, path, base);
+  if (n["bag"]) c.bag = path_of(n, "bag", source, path, base);
+  c.stereo = parse_stereo(n["stereo"], source, path + ".stereo");
+  c.bag_topic = get<std::string>(n, "bag_topic", c.bag_topic, source, path);
+  c.rate = get<double>(n, "rate", c.rate, source, path);
   c.rate_hz = get<double>(n, "rate_hz", c.rate_hz, source, path);
   c.loop = get<bool>(n, "loop", c.loop, source, path);
-  if (c.source != "dds" && c.source != "video" && c.source != "folder") {
-    fail(source, path + ".source", "'" + c.source + "' is not one of dds, video, folder");
+  c.publish = get<bool>(n, "publish", c.source != "bag", source, path);
+  c.retry_s = get<double>(n, "retry_s", c.retry_s, source, path);
+  if (c.source != "dds" && allowed_sources.count(c.source) == 0) {
+    std::string list = "dds";
+    for (const auto& a : allowed_sources) list += ", " + a;
+    fail(source, path + ".source", "'" + c.source + "' is not one of " + list);
   }
-  if (c.source == "dds" && c.topic.rfind("rt/", 0) != 0) fail(source, path + ".topic", "must be a DDS topic name starting with rt/");
+  if (c.topic.rfind("rt/", 0) != 0) fail(source, path + ".topic", "must be a DDS topic name starting with rt/");
   if (c.source == "video" && c.uri.empty()) fail(source, path + ".uri", "is required for source video");
   if (c.source == "folder" && c.folder.empty()) fail(source, path + ".folder", "is required for source folder");
+  if (c.source == "stereo") {
+    if (c.calibration.empty()) fail(source, path + ".calibration", "is required for source stereo");
+    if (c.folder.empty() && (c.uri.empty() || c.right_uri.empty())) {
+      fail(source, path + ".folder", "source stereo needs a folder (left/, right/) or uri and right_uri");
+    }
+  }
+  if (c.source == "bag") {
+    if (c.bag.empty()) fail(source, path + ".bag", "is required for source bag");
+    std::error_code ec;
+    if (!std::filesystem::is_directory(c.bag, ec)) fail(source, path + ".bag", "'" + c.bag.string() + "' is not a bag folder");
+  }
+  if ((c.source == "folder" || (c.source == "stereo" && !c.folder.empty()))) {
+    std::error_code ec;
+    if (!std::filesystem::is_directory(c.folder, ec)) fail(source, path + ".folder", "'" + c.folder.string() + "' is not a folder");
+  }
+  if (c.source == "stereo") {
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(c.calibration, ec)) fail(source, path + ".calibration", "'" + c.calibration.string() + "': no such file");
+  }
+  if (!(std::isfinite(c.rate) && c.rate >= 0 && c.rate <= 100)) fail(source, path + ".rate", "must be in [0, 100] (0: as fast as possible)");
   positive(c.rate_hz, source, path + ".rate_hz", 1000);
+  positive(c.retry_s, source, path + ".retry_s", 60);
+  return c;
+}
+
+VehicleInterfaceConfig parse_vehicle_interface(const YAML::Node& n, const std::string& source) {
+  VehicleInterfaceConfig c;
+  if (!n) return c;
+  const std::string p = "auv.vehicle_interface";
+  if (n.IsScalar()) {
+    c.kind = n.as<std::string>();
+  } else {
+    check_keys(n, source, p, {"kind", "requester", "priority", "disable_axis"});
+    c.kind = get<std::string>(n, "kind", c.kind, source, p);
+    c.requester = get<std::string>(n, "requester", c.requester, source, p);
+    const auto priority = get<long long>(n, "priority", c.priority, source, p);
+    if (priority < 0 || priority > 1000000) fail(source, p + ".priority", "must be in [0, 1000000]");
+    c.priority = static_cast<std::uint32_t>(priority);
+    if (const YAML::Node axes = n["disable_axis"]) {
+      if (!axes.IsSequence()) fail(source, p + ".disable_axis", "must be a list of x, y, z, roll, pitch, yaw");
+      static const char* kNames[6] = {"x", "y", "z", "roll", "pitch", "yaw"};
+      c.disable_axis.fill(false);
+      for (const auto& a : axes) {
+        const auto name = a.as<std::string>();
+        const auto* it = std::find(std::begin(kNames), std::end(kNames), name);
+        if (it == std::end(kNames)) fail(source, p + ".disable_axis", "'" + name + "' is not one of x, y, z, roll, pitch, yaw");
+        c.disable_axis[static_cast<std::size_t>(it - std::begin(kNames))] = true;
+      }
+    }
+  }
+  if (c.kind != "twist" && c.kind != "cola2") fail(source, p, "'" + c.kind + "' is not twist or cola2");
+  if (c.requester.empty() || c.requester.size() > 64) fail(source, p + ".requester", "must be 1 to 64 characters");
   return c;
 }
 
@@ -108,9 +192,11 @@ vision::TargetTrackerConfig parse_dat(const YAML::Node& n, const std::string& so
 AuvConfig parse_auv(const YAML::Node& n, const std::string& source, const std::filesystem::path& base) {
   AuvConfig c;
   if (!n) return c;
-  check_keys(n, source, "auv", {"camera", "altitude_topic", "navigation_topic", "velocity_topic", "control_rate_hz",
+  check_keys(n, source, "auv", {"camera", "altitude_topic", "navigation_topic", "velocity_topic", "vehicle_interface", "control_rate_hz",
                                 "max_frame_age_s", "max_altitude_age_s", "frame_buffer_s", "preview", "dat", "ibvs"});
-  c.camera = parse_input(n["camera"], c.camera, source, "auv.camera", base);
+  c.camera = parse_input(n["camera"], c.camera, source, "auv.camera", base, {"video", "folder", "bag"});
+  c.vehicle_interface = parse_vehicle_interface(n["vehicle_interface"], source);
+  if (c.vehicle_interface.kind == "cola2") c.velocity_topic = "rt/superion/auv/controller/body_velocity_req";
   c.altitude_topic = get<std::string>(n, "altitude_topic", c.altitude_topic, source, "auv");
   c.navigation_topic = get<std::string>(n, "navigation_topic", c.navigation_topic, source, "auv");
   c.velocity_topic = get<std::string>(n, "velocity_topic", c.velocity_topic, source, "auv");
@@ -143,7 +229,7 @@ HrovConfig parse_hrov(const YAML::Node& n, const std::string& source, const std:
   c.models_dir = base / c.models_dir;
   if (!n) return c;
   check_keys(n, source, "hrov", {"cloud", "navigation_topic", "models_dir", "model", "world_frame", "recognition"});
-  c.cloud = parse_input(n["cloud"], c.cloud, source, "hrov.cloud", base);
+  c.cloud = parse_input(n["cloud"], c.cloud, source, "hrov.cloud", base, {"folder", "stereo", "bag"});
   c.navigation_topic = get<std::string>(n, "navigation_topic", c.navigation_topic, source, "hrov");
   if (n["models_dir"]) {
     const std::filesystem::path d = get<std::string>(n, "models_dir", "", source, "hrov");
@@ -166,6 +252,10 @@ HrovConfig parse_hrov(const YAML::Node& n, const std::string& source, const std:
 void EngineConfig::validate() const {
   if (!auv && !hrov) throw std::invalid_argument("engine.roles: at least one of auv, hrov");
   if (!(heartbeat_rate_hz > 0 && heartbeat_rate_hz <= 50)) throw std::invalid_argument("engine.heartbeat_rate_hz: must be in (0, 50]");
+  if (!(operator_timeout_s == 0 || (operator_timeout_s >= 0.2 && operator_timeout_s <= 600)))
+    throw std::invalid_argument("engine.operator_timeout_s: must be 0 (off) or in [0.2, 600]");
+  if (!(max_commands_per_s >= 1 && max_commands_per_s <= 100000))
+    throw std::invalid_argument("engine.max_commands_per_s: must be in [1, 100000]");
   if (auv) {
     auv_config.dat.validate("auv.dat");
     auv_config.ibvs.validate();
@@ -185,7 +275,12 @@ EngineConfig parse_engine_config(const std::string& yaml_text, const std::string
   check_keys(root, source, "", {"engine", "auv", "hrov"});
   EngineConfig c;
   if (const YAML::Node e = root["engine"]) {
-    check_keys(e, source, "engine", {"name", "roles", "heartbeat_rate_hz"});
+    check_keys(e, source, "engine",
+               {"name", "roles", "heartbeat_rate_hz", "realtime_priority", "operator_timeout_s", "max_commands_per_s"});
+    c.operator_timeout_s = get<double>(e, "operator_timeout_s", c.operator_timeout_s, source, "engine");
+    c.max_commands_per_s = get<double>(e, "max_commands_per_s", c.max_commands_per_s, source, "engine");
+    c.realtime_priority = get<int>(e, "realtime_priority", c.realtime_priority, source, "engine");
+    if (c.realtime_priority < 0 || c.realtime_priority > 99) fail(source, "engine.realtime_priority", "must be in [0, 99] (0: off)");
     c.name = get<std::string>(e, "name", c.name, source, "engine");
     c.heartbeat_rate_hz = get<double>(e, "heartbeat_rate_hz", c.heartbeat_rate_hz, source, "engine");
     if (e["roles"]) {

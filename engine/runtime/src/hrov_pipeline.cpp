@@ -7,6 +7,7 @@
 
 #include "superion/recognition/model_library.h"
 #include "superion/recognition/recognizer.h"
+#include "sensor_input.h"
 #include "superion/transport/cloud_conversions.h"
 #include "wire_mapping.h"
 
@@ -17,7 +18,8 @@ struct HrovPipeline::Impl {
   const HrovConfig& cfg;
   transport::WaitSet waitset;
   Inbox inbox;
-  transport::Reader<msg::PointCloud2> cloud_reader;
+  std::unique_ptr<transport::Reader<msg::PointCloud2>> cloud_reader;  // source dds
+  std::unique_ptr<SensorInput<drivers::CloudFrame>> cloud_input;     // folder, stereo, bag
   transport::Reader<msg::VehicleNavigation> nav_reader;
   transport::Writer<msg::RecognitionState> state_writer;
   transport::Writer<msg::PoseStamped> grasp_writer;
@@ -42,7 +44,6 @@ struct HrovPipeline::Impl {
         cfg(c.config.hrov_config),
         waitset(c.participant),
         inbox(&waitset),
-        cloud_reader(c.participant, cfg.cloud.topic, transport::Qos::sensor(2)),
         nav_reader(c.participant, cfg.navigation_topic, transport::Qos::sensor(4)),
         state_writer(c.participant, transport::topics::kHrovRecognitionState, transport::Qos::state()),
         grasp_writer(c.participant, transport::topics::kHrovGraspPose, transport::Qos::state()),
@@ -50,8 +51,14 @@ struct HrovPipeline::Impl {
     auto model = library.find(cfg.model);
     if (!model) throw std::invalid_argument("hrov.model: '" + cfg.model + "' is not in the library " + cfg.models_dir.string());
     recognizer = std::make_unique<recognition::Recognizer>(model, cfg.recognition);
-    waitset.attach(cloud_reader);
+    if (cfg.cloud.source == "dds") {
+      cloud_reader = std::make_unique<transport::Reader<msg::PointCloud2>>(c.participant, cfg.cloud.topic, transport::Qos::sensor(2));
+      waitset.attach(*cloud_reader);
+    }
     waitset.attach(nav_reader);
+  }
+  void start_inputs() {
+    if (cfg.cloud.source != "dds") cloud_input = make_cloud_input(ctx, waitset, cfg.cloud);
   }
 
   void publish_state(std::int64_t stamp_ns) {
@@ -108,12 +115,16 @@ struct HrovPipeline::Impl {
     }
   }
 
-  void on_cloud(const transport::Sample<msg::PointCloud2>& sample) {
+  void on_message(const transport::Sample<msg::PointCloud2>& sample) {
     pcl::PointCloud<pcl::PointXYZ> cloud;
     if (Status s = transport::from_cloud_msg(sample.data, cloud); !s) {
       ctx.report_error("cloud rejected: " + s.message());
       return;
     }
+    on_cloud(cloud, to_ns(sample.data.header.stamp) != 0 ? to_ns(sample.data.header.stamp) : wall_ns());
+  }
+
+  void on_cloud(const recognition::InputCloud& cloud, std::int64_t stamp) {
     cloud_meter.tick();
     const bool nav_fresh = T_world_robot && wall_s() - nav_received_s < 1.0;
     last = recognizer->process(cloud, nav_fresh ? T_world_robot : std::nullopt);
@@ -122,7 +133,6 @@ struct HrovPipeline::Impl {
       while (recent_grasps.size() > 64) recent_grasps.erase(recent_grasps.begin());
     }
     if (!last.message.empty() && !last.new_pose) spdlog::debug("recognition: {}", last.message);
-    const std::int64_t stamp = to_ns(sample.data.header.stamp) != 0 ? to_ns(sample.data.header.stamp) : wall_ns();
     publish_state(stamp);
   }
 
@@ -138,14 +148,18 @@ struct HrovPipeline::Impl {
         T_world_robot = from_pose_msg(navs.back().data.pose);
         nav_received_s = wall_s();
       }
-      clouds.clear();
-      cloud_reader.take(clouds, 4);
-      if (!clouds.empty()) on_cloud(clouds.back());  // the newest only
+      if (cloud_reader) {
+        clouds.clear();
+        cloud_reader->take(clouds, 4);
+        if (!clouds.empty()) on_message(clouds.back());  // the newest only
+      } else if (cloud_input) {
+        if (auto f = cloud_input->take()) on_cloud(*f->cloud, f->stamp_ns);
+      }
     }
   }
 };
 
-HrovPipeline::HrovPipeline(EngineContext& context) : impl_(std::make_unique<Impl>(context)) {}
+HrovPipeline::HrovPipeline(EngineContext& context) : impl_(std::make_unique<Impl>(context)) { impl_->start_inputs(); }
 HrovPipeline::~HrovPipeline() = default;
 Inbox& HrovPipeline::inbox() { return impl_->inbox; }
 void HrovPipeline::run() { impl_->run(); }

@@ -43,6 +43,9 @@ Result<T> from_cdr(std::span<const std::uint8_t> cdr) {
   const std::size_t padding = cdr[3] & 0x3U;  // options: padding bytes at the end
   if (cdr.size() - 4 < padding) return R::error("CDR: padding longer than the payload");
   const auto size = static_cast<std::uint32_t>(cdr.size() - 4 - padding);
+  // Every wire type starts with a header (8 bytes of stamp at least); an empty payload would also
+  // hand the normalizer a null buffer.
+  if (size == 0) return R::error(std::string{"CDR: empty payload, not a valid "} + desc->m_typename);
   // The normalizer works in place (byte swapping): on a copy.
   std::vector<std::uint8_t> payload(cdr.begin() + 4, cdr.begin() + 4 + size);
   const bool swap = little != (std::endian::native == std::endian::little);

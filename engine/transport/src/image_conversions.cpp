@@ -59,6 +59,13 @@ std::optional<cv::Size> declared_size(const std::vector<std::uint8_t>& d, bool p
       ++i;
       continue;
     }
+    // RSTn and TEM stand alone (no length), as libjpeg reads them: taking the next two bytes for a
+    // length would skip what the decoder reads, e.g. a huge SOF hidden behind a small one.
+    if ((marker >= 0xD0 && marker <= 0xD7) || marker == 0x01) {
+      i += 2;
+      continue;
+    }
+    if (marker == 0xD8 || marker == 0xD9) return std::nullopt;  // SOI again or EOI: no frame
     const std::size_t length = static_cast<std::size_t>(be16(i + 2));
     const bool sof = marker >= 0xC0 && marker <= 0xCF && marker != 0xC4 && marker != 0xC8 && marker != 0xCC;
     if (sof) {

@@ -217,4 +217,11 @@ Status validate(const msg::TwistStamped& twist) {
   return Status::ok();
 }
 
+Status validate(const msg::BodyVelocityReq& request) {
+  if (Status s = check_stamp(request.header); !s) return s;
+  if (request.goal.requester.empty()) return Status::error("body velocity request: no goal.requester");
+  if (!finite(request.twist)) return Status::error("body velocity request: twist is not finite");
+  return Status::ok();
+}
+
 }  // namespace superion::transport

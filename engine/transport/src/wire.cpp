@@ -277,4 +277,22 @@ void Traits<msg::Heartbeat>::from_wire(const C& c, msg::Heartbeat& m) {
   m.last_error = get_bounded(c.last_error);
 }
 
+Status Traits<msg::BodyVelocityReq>::to_wire(const msg::BodyVelocityReq& m, C& c, Scratch&) {
+  put(c.header, m.header);
+  if (auto s = put_bounded(c.goal.requester, m.goal.requester, "goal.requester"); !s) return s;
+  c.goal.priority = m.goal.priority;
+  put(c.twist, m.twist);
+  const auto& d = m.disable_axis;
+  c.disable_axis = {d.x, d.y, d.z, d.roll, d.pitch, d.yaw};
+  return Status::ok();
+}
+void Traits<msg::BodyVelocityReq>::from_wire(const C& c, msg::BodyVelocityReq& m) {
+  get(c.header, m.header);
+  m.goal.requester = get_bounded(c.goal.requester);
+  m.goal.priority = c.goal.priority;
+  get(c.twist, m.twist);
+  const auto& d = c.disable_axis;
+  m.disable_axis = {d.x, d.y, d.z, d.roll, d.pitch, d.yaw};
+}
+
 }  // namespace superion::transport::wire

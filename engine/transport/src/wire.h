@@ -139,6 +139,7 @@ SUPERION_WIRE_TYPE(msg::OperatorCommand, superion_msgs_msg_dds__OperatorCommand_
 SUPERION_WIRE_TYPE(msg::CommandAck, superion_msgs_msg_dds__CommandAck_)
 SUPERION_WIRE_TYPE(msg::VehicleNavigation, superion_msgs_msg_dds__VehicleNavigation_)
 SUPERION_WIRE_TYPE(msg::Heartbeat, superion_msgs_msg_dds__Heartbeat_)
+SUPERION_WIRE_TYPE(msg::BodyVelocityReq, superion_msgs_msg_dds__BodyVelocityReq_)
 #undef SUPERION_WIRE_TYPE
 
 // The list of every topic type, for explicit instantiation: X(cpp type).
@@ -155,6 +156,7 @@ SUPERION_WIRE_TYPE(msg::Heartbeat, superion_msgs_msg_dds__Heartbeat_)
   X(msg::OperatorCommand)              \
   X(msg::CommandAck)                   \
   X(msg::VehicleNavigation)            \
-  X(msg::Heartbeat)
+  X(msg::Heartbeat)                    \
+  X(msg::BodyVelocityReq)
 
 }  // namespace superion::transport::wire

@@ -222,6 +222,26 @@ struct VehicleNavigation {
   friend bool operator==(const VehicleNavigation&, const VehicleNavigation&) = default;
 };
 
+// COLA2-style body velocity request (cola2_msgs/BodyVelocityReq and its GoalDescriptor,
+// Bool6Axis): the vehicle controller arbitrates by goal.priority, ignores disabled axes.
+struct GoalDescriptor {
+  static constexpr std::uint32_t kPriorityNormal = 10;
+  std::string requester;  // at most kMaxIdLength
+  std::uint32_t priority = kPriorityNormal;
+  friend bool operator==(const GoalDescriptor&, const GoalDescriptor&) = default;
+};
+struct Bool6Axis {
+  bool x = false, y = false, z = false, roll = false, pitch = false, yaw = false;
+  friend bool operator==(const Bool6Axis&, const Bool6Axis&) = default;
+};
+struct BodyVelocityReq {
+  Header header;  // stamp: publication time; frame_id: base_link
+  GoalDescriptor goal;
+  Twist twist;    // body frame
+  Bool6Axis disable_axis;  // true: not controlled by this request
+  friend bool operator==(const BodyVelocityReq&, const BodyVelocityReq&) = default;
+};
+
 struct PipelineRate {
   std::string name;
   float rate_hz = 0;

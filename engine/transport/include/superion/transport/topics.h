@@ -12,6 +12,8 @@ inline constexpr const char* kAuvPreview = "rt/superion/auv/camera/preview";    
 inline constexpr const char* kAuvTrackState = "rt/superion/auv/track_state";         // TrackState, state
 inline constexpr const char* kAuvIbvsState = "rt/superion/auv/ibvs_state";           // IbvsState, state
 inline constexpr const char* kAuvVelocityCommand = "rt/superion/auv/cmd_vel";        // TwistStamped, sensor
+// COLA2 vehicles (vehicle_interface: cola2): BodyVelocityReq, sensor
+inline constexpr const char* kAuvBodyVelocityRequest = "rt/superion/auv/controller/body_velocity_req";
 inline constexpr const char* kAuvNavigation = "rt/superion/auv/navigation";          // VehicleNavigation, sensor
 inline constexpr const char* kAuvAltitude = "rt/superion/auv/altitude";              // Range, sensor
 

@@ -27,6 +27,7 @@ Status validate(const msg::VehicleNavigation& nav);
 Status validate(const msg::Heartbeat& heartbeat);
 Status validate(const msg::PoseStamped& pose);
 Status validate(const msg::TwistStamped& twist);
+Status validate(const msg::BodyVelocityReq& request);
 
 // Limits on payloads that a reader accepts (a flood of oversize samples must not exhaust memory).
 inline constexpr std::uint64_t kMaxImageBytes = 64ULL << 20;   // 64 MiB

@@ -1,0 +1,228 @@
+// bench-engine-latency: camera frame -> velocity command of the AUV engine, on the bus, in
+// tracking mode. Starts superion-sim (AUV only) and superion-engine (AUV role, the tracker asked
+// for) on a loopback domain of its own, draws the target's ROI from the simulator's truth,
+// engages servoing and, for --duration seconds, measures for every frame the engine tracked
+// (TrackState mode "track") the IbvsState of that frame (header stamp = the camera stamp; the
+// engine writes it right after the velocity command of the frame): its DDS source timestamp (the
+// engine's clock at the write) minus the camera stamp (set by the simulator right after
+// rendering, before conversion and write) is frame -> command published; its arrival here minus
+// the camera stamp adds the delivery to a subscriber. All processes share this machine's clock.
+// Prints one JSON object.
+#include <CLI/CLI.hpp>
+#include <fcntl.h>
+#include <fmt/format.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <optional>
+#include <thread>
+
+#include "superion/transport/participant.h"
+#include "superion/transport/reader.h"
+#include "superion/transport/stamps.h"
+#include "superion/transport/topics.h"
+#include "superion/transport/writer.h"
+
+extern char** environ;
+
+namespace {
+
+using namespace superion;
+using namespace std::chrono_literals;
+using Clock = std::chrono::steady_clock;
+
+// A child process whose output goes to a log file; SIGINT, then SIGKILL, when destroyed.
+class Child {
+ public:
+  Child(const std::vector<std::string>& args, const std::filesystem::path& log) {
+    posix_spawn_file_actions_t fa;
+    posix_spawn_file_actions_init(&fa);
+    posix_spawn_file_actions_addopen(&fa, STDOUT_FILENO, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    posix_spawn_file_actions_adddup2(&fa, STDOUT_FILENO, STDERR_FILENO);
+    std::vector<char*> argv;
+    for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+    argv.push_back(nullptr);
+    if (posix_spawn(&pid_, argv[0], &fa, nullptr, argv.data(), environ) != 0) pid_ = -1;
+    posix_spawn_file_actions_destroy(&fa);
+    if (pid_ <= 0) throw std::runtime_error("cannot start " + args[0]);
+  }
+  ~Child() {
+    kill(pid_, SIGINT);
+    for (int i = 0; i < 100; ++i) {
+      if (waitpid(pid_, nullptr, WNOHANG) == pid_) return;
+      std::this_thread::sleep_for(50ms);
+    }
+    kill(pid_, SIGKILL);
+    waitpid(pid_, nullptr, 0);
+  }
+  Child(const Child&) = delete;
+  Child& operator=(const Child&) = delete;
+
+ private:
+  pid_t pid_ = -1;
+};
+
+struct Stats {
+  double median = NAN, p90 = NAN, p99 = NAN, max = NAN;
+  std::size_t samples = 0;
+};
+
+Stats stats_of(std::vector<double> v) {
+  Stats s;
+  s.samples = v.size();
+  if (v.empty()) return s;
+  std::sort(v.begin(), v.end());
+  const auto at = [&](double p) { return v[std::min(v.size() - 1, static_cast<std::size_t>(std::ceil(p * static_cast<double>(v.size())) - 1))]; };
+  s.median = at(0.5), s.p90 = at(0.9), s.p99 = at(0.99), s.max = v.back();
+  return s;
+}
+
+std::string json(const Stats& s) {
+  const auto n = [](double v) { return std::isfinite(v) ? fmt::format("{:.2f}", v) : std::string{"null"}; };
+  return fmt::format(R"({{"median": {}, "p90": {}, "p99": {}, "max": {}, "samples": {}}})", n(s.median), n(s.p90), n(s.p99),
+                     n(s.max), s.samples);
+}
+
+template <class T>
+std::vector<transport::Sample<T>> take_all(transport::Reader<T>& r) {
+  std::vector<transport::Sample<T>> batch;
+  r.take(batch, 256);
+  return batch;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"bench-engine-latency: AUV engine camera frame -> velocity command latency, on loopback"};
+  int domain = 109;
+  std::string tracker = "opencv-kcf", engine_bin, sim_bin;
+  double duration_s = 30, camera_rate = 10;
+  int realtime_priority = 0;
+  app.add_option("-d,--domain", domain, "DDS domain id")->capture_default_str()->check(CLI::Range(0, 232));
+  app.add_option("--tracker", tracker, "DAT tracker (a name of vision::tracker_names())")->capture_default_str();
+  app.add_option("--duration", duration_s, "seconds of servoing measured")->capture_default_str()->check(CLI::Range(5.0, 600.0));
+  app.add_option("--camera-rate", camera_rate, "simulated camera frames per second")->capture_default_str()->check(CLI::Range(1.0, 60.0));
+  app.add_option("--realtime-priority", realtime_priority, "the engine's engine.realtime_priority (SCHED_FIFO; 0: off)")
+      ->capture_default_str()->check(CLI::Range(0, 99));
+  app.add_option("--engine", engine_bin, "superion-engine to measure (default: next to this program)");
+  app.add_option("--sim", sim_bin, "superion-sim (default: next to this program)");
+  CLI11_PARSE(app, argc, argv);
+  try {
+    const std::filesystem::path bin = std::filesystem::read_symlink("/proc/self/exe").parent_path();
+    if (engine_bin.empty()) engine_bin = (bin / "superion-engine").string();
+    if (sim_bin.empty()) sim_bin = (bin / "superion-sim").string();
+    const auto work = std::filesystem::temp_directory_path() / fmt::format("superion-bench-latency-{}", getpid());
+    std::filesystem::create_directories(work);
+    // The simulation configuration (config/sim.yaml) with the AUV role only and the tracker asked for.
+    const auto config = work / "engine.yaml";
+    std::ofstream(config) << fmt::format(
+        "engine: {{name: bench-engine, roles: [auv]{}}}\n"
+        "auv:\n  camera: {{source: dds, topic: rt/superion/auv/camera/image}}\n"
+        "  preview: {{rate_hz: 5, width_px: 320, jpeg_quality: 70}}\n"
+        "  dat: {{tracker: {}, phog_loss_threshold: 0.8, working_scale: 1.0}}\n"
+        "  ibvs: {{desired: {{size: fraction_of_width, width_fraction: 0.2}}}}\n",
+        realtime_priority > 0 ? fmt::format(", realtime_priority: {}", realtime_priority) : std::string{}, tracker);
+    Child sim({sim_bin, "-d", std::to_string(domain), "--no-hrov", "--camera-rate", fmt::format("{}", camera_rate)}, work / "sim.log");
+    Child engine({engine_bin, "-d", std::to_string(domain), "-c", config.string()}, work / "engine.log");
+
+    transport::Participant p(domain, "bench-engine-latency");
+    transport::Writer<msg::OperatorCommand> commands(p, transport::topics::kOperatorCommand, transport::Qos::command());
+    transport::Reader<msg::CommandAck> acks(p, transport::topics::kCommandAck, transport::topics::ack_qos());
+    transport::Reader<msg::TrackState> truth(p, "rt/superion/sim/auv_target", transport::Qos::sensor(2));
+    transport::Reader<msg::TrackState> track(p, transport::topics::kAuvTrackState, transport::Qos::state(64));
+    transport::Reader<msg::IbvsState> ibvs(p, transport::topics::kAuvIbvsState, transport::Qos::state(64));
+    std::uint64_t id = 0;
+    const auto send = [&](msg::OperatorCommand c) -> std::optional<msg::CommandAck> {
+      c.command_id = ++id;
+      c.issuer = "bench-engine-latency";
+      c.header.stamp = transport::to_time_msg(transport::now_ns());
+      if (!commands.write(c)) return std::nullopt;
+      const auto deadline = Clock::now() + 10s;
+      while (Clock::now() < deadline) {
+        if (!acks.wait(50ms)) continue;
+        for (const auto& a : take_all(acks)) {
+          if (a.data.command_id == c.command_id && a.data.issuer == c.issuer) return a.data;
+        }
+      }
+      return std::nullopt;
+    };
+    if (!commands.wait_for_readers(1, 30s)) throw std::runtime_error("the engine did not start (see " + work.string() + ")");
+
+    // The operator draws the ROI: the upright box of the true corners, on that frame.
+    std::optional<msg::CommandAck> ack;
+    for (int attempt = 0; attempt < 40 && !(ack && ack->accepted); ++attempt) {
+      std::optional<msg::TrackState> t;
+      while (!t) {
+        truth.wait(200ms);
+        for (const auto& s : take_all(truth)) {
+          if (s.data.mode != msg::TrackMode::lost) t = s.data;
+        }
+      }
+      float x0 = 1e9F, y0 = 1e9F, x1 = -1e9F, y1 = -1e9F;
+      for (const auto& c : t->corners) x0 = std::min(x0, c.x), y0 = std::min(y0, c.y), x1 = std::max(x1, c.x), y1 = std::max(y1, c.y);
+      msg::OperatorCommand roi;
+      roi.kind = msg::CommandKind::select_roi;
+      roi.roi = {std::max(0.0F, x0), std::max(0.0F, y0), x1 - std::max(0.0F, x0), y1 - std::max(0.0F, y0)};
+      roi.roi_frame_stamp = t->header.stamp;
+      ack = send(roi);
+      if (!(ack && ack->accepted)) std::this_thread::sleep_for(300ms);
+    }
+    if (!(ack && ack->accepted)) throw std::runtime_error("the ROI was not accepted: " + (ack ? ack->reason : std::string{"no answer"}));
+    msg::OperatorCommand engage;
+    engage.kind = msg::CommandKind::engage_servo;
+    if (auto a = send(engage); !(a && a->accepted)) throw std::runtime_error("servoing not engaged");
+
+    std::map<std::int64_t, msg::TrackMode> modes;     // frame stamp -> DAT mode
+    std::map<std::int64_t, float> dat_ms;             // frame stamp -> DAT processing time
+    std::map<std::int64_t, std::pair<std::int64_t, std::int64_t>> command_at;  // frame stamp -> first IbvsState (written, received)
+    std::size_t ticks = 0;
+    const auto until = Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(duration_s));
+    while (Clock::now() < until) {
+      ibvs.wait(100ms);
+      for (const auto& s : take_all(track)) {
+        modes[transport::to_ns(s.data.header.stamp)] = s.data.mode;
+        dat_ms[transport::to_ns(s.data.header.stamp)] = s.data.processing_time_ms;
+      }
+      for (const auto& s : take_all(ibvs)) {
+        const std::int64_t stamp = transport::to_ns(s.data.header.stamp);
+        // The source timestamp is the engine's clock when it wrote the state, right after the
+        // velocity command of that frame: frame -> command published. The receive time adds the
+        // delivery to this process.
+        if (!command_at.emplace(stamp, std::make_pair(s.info.source_timestamp_ns, s.info.receive_timestamp_ns)).second) ++ticks;
+      }
+    }
+    for (const auto& s : take_all(track)) modes[transport::to_ns(s.data.header.stamp)] = s.data.mode;
+    std::vector<double> latency_ms, received_ms, dat;
+    std::size_t frames = 0, tracked = 0;
+    for (const auto& [stamp, mode] : modes) {
+      ++frames;
+      if (mode != msg::TrackMode::track) continue;
+      ++tracked;
+      dat.push_back(dat_ms[stamp]);
+      if (const auto it = command_at.find(stamp); it != command_at.end()) {
+        latency_ms.push_back(static_cast<double>(it->second.first - stamp) / 1e6);
+        received_ms.push_back(static_cast<double>(it->second.second - stamp) / 1e6);
+      }
+    }
+    std::cout << fmt::format(
+                     R"({{"tracker": "{}", "realtime_priority": {}, "camera_rate_hz": {}, "image": "640x480", "frames": {}, "tracked_frames": {}, )"
+                     R"("tracked_frames_with_command": {}, "frame_to_command_ms": {}, "frame_to_command_received_ms": {}, "dat_processing_ms": {}, )"
+                     R"("repeat_steps": {}}})",
+                     tracker, realtime_priority, camera_rate, frames, tracked, latency_ms.size(), json(stats_of(latency_ms)), json(stats_of(received_ms)), json(stats_of(dat)), ticks)
+              << std::endl;
+    std::filesystem::remove_all(work);
+    return latency_ms.empty() ? 1 : 0;
+  } catch (const std::exception& e) {
+    std::cerr << "bench-engine-latency: " << e.what() << "\n";
+    return 2;
+  }
+}

@@ -1,0 +1,33 @@
+# An example of a real installation (docs/operator-guide.md): the AUV's camera from a device and a
+# COLA2 vehicle controller; the H-ROV's clouds from a stereo pair of two devices. Copy it, then set
+# the devices, the calibration, the mounts and the intrinsics of your vehicles. It loads as it is
+# (tests/engine/engine_config_test.cpp); without the devices the engine reports them and retries.
+engine:
+  name: superion-engine-vehicle
+  roles: [auv, hrov]
+  heartbeat_rate_hz: 1
+auv:
+  camera: {source: video, uri: "0", retry_s: 1.0, publish: true, topic: rt/superion/auv/camera/image}
+  vehicle_interface:
+    kind: cola2
+    requester: sparus2/superion_ibvs
+    priority: 10
+    disable_axis: [roll, pitch]
+  control_rate_hz: 10
+  max_frame_age_s: 0.5
+  preview: {rate_hz: 5, width_px: 320, jpeg_quality: 70}
+  dat: {tracker: opencv-kcf, phog_loss_threshold: 0.8}
+  ibvs:
+    camera: {fx_px: 500, fy_px: 500, cx_px: 320, cy_px: 240, width_px: 640, height_px: 480}
+    camera_mount: {translation_m: [0.6, 0.0, 0.2], rpy_deg: [0, 0, 90]}   # T_robot_camera
+    pid: {preset: sea_trial}
+hrov:
+  cloud:
+    source: stereo
+    uri: "1"          # left camera
+    right_uri: "2"    # right camera
+    calibration: stereo-calibration.example.yaml
+    rate_hz: 5
+    stereo: {num_disparities: 128, block_size: 5, max_depth_m: 6}
+  models_dir: ../models
+  model: amphora
