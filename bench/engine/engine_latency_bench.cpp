@@ -26,6 +26,7 @@
 #include <optional>
 #include <thread>
 
+#include "superion/common/logged_child.h"
 #include "superion/transport/participant.h"
 #include "superion/transport/reader.h"
 #include "superion/transport/stamps.h"
@@ -40,36 +41,7 @@ using namespace superion;
 using namespace std::chrono_literals;
 using Clock = std::chrono::steady_clock;
 
-// A child process whose output goes to a log file; SIGINT, then SIGKILL, when destroyed.
-class Child {
- public:
-  Child(const std::vector<std::string>& args, const std::filesystem::path& log) {
-    posix_spawn_file_actions_t fa;
-    posix_spawn_file_actions_init(&fa);
-    posix_spawn_file_actions_addopen(&fa, STDOUT_FILENO, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    posix_spawn_file_actions_adddup2(&fa, STDOUT_FILENO, STDERR_FILENO);
-    std::vector<char*> argv;
-    for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-    argv.push_back(nullptr);
-    if (posix_spawn(&pid_, argv[0], &fa, nullptr, argv.data(), environ) != 0) pid_ = -1;
-    posix_spawn_file_actions_destroy(&fa);
-    if (pid_ <= 0) throw std::runtime_error("cannot start " + args[0]);
-  }
-  ~Child() {
-    kill(pid_, SIGINT);
-    for (int i = 0; i < 100; ++i) {
-      if (waitpid(pid_, nullptr, WNOHANG) == pid_) return;
-      std::this_thread::sleep_for(50ms);
-    }
-    kill(pid_, SIGKILL);
-    waitpid(pid_, nullptr, 0);
-  }
-  Child(const Child&) = delete;
-  Child& operator=(const Child&) = delete;
-
- private:
-  pid_t pid_ = -1;
-};
+using Child = LoggedChild;
 
 struct Stats {
   double median = NAN, p90 = NAN, p99 = NAN, max = NAN;
@@ -131,8 +103,10 @@ int main(int argc, char** argv) {
         "  dat: {{tracker: {}, phog_loss_threshold: 0.8, working_scale: 1.0}}\n"
         "  ibvs: {{desired: {{size: fraction_of_width, width_fraction: 0.2}}}}\n",
         realtime_priority > 0 ? fmt::format(", realtime_priority: {}", realtime_priority) : std::string{}, tracker);
-    Child sim({sim_bin, "-d", std::to_string(domain), "--no-hrov", "--camera-rate", fmt::format("{}", camera_rate)}, work / "sim.log");
-    Child engine({engine_bin, "-d", std::to_string(domain), "-c", config.string()}, work / "engine.log");
+    Child sim({sim_bin, "-d", std::to_string(domain), "--no-hrov", "--camera-rate", fmt::format("{}", camera_rate)},
+              (work / "sim.log").string());
+    Child engine({engine_bin, "-d", std::to_string(domain), "-c", config.string()}, (work / "engine.log").string());
+    if (!sim.started() || !engine.started()) throw std::runtime_error("cannot start " + sim_bin + " or " + engine_bin);
 
     transport::Participant p(domain, "bench-engine-latency");
     transport::Writer<msg::OperatorCommand> commands(p, transport::topics::kOperatorCommand, transport::Qos::command());

@@ -7,15 +7,12 @@
 #include <algorithm>
 #include <thread>
 
+#include "superion/drivers/playlist.h"
+
 namespace superion::drivers {
 namespace {
 
-using Clock = std::chrono::steady_clock;
-
-std::int64_t now_ns() {
-  return std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::system_clock::now().time_since_epoch())
-      .count();
-}
+std::int64_t now_ns() { return wall_now_ns(); }
 
 // Converts what a source delivers to BGR 8-bit; an error for what cannot be.
 Result<cv::Mat> to_bgr8(const cv::Mat& in, const std::string& what) {
@@ -32,23 +29,6 @@ Result<cv::Mat> to_bgr8(const cv::Mat& in, const std::string& what) {
   }
   return out;
 }
-
-// Sleeps until the next frame of a paced source is due.
-class Pacer {
- public:
-  explicit Pacer(double rate_hz) : period_(rate_hz > 0 ? std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(1.0 / rate_hz)) : Clock::duration::zero()) {}
-  void wait() {
-    if (period_ == Clock::duration::zero()) return;
-    const auto now = Clock::now();
-    if (next_ < now - period_) next_ = now;  // fell behind: do not burst to catch up
-    std::this_thread::sleep_until(next_);
-    next_ += period_;
-  }
-
- private:
-  Clock::duration period_;
-  Clock::time_point next_ = Clock::now();
-};
 
 class VideoCaptureSource final : public FrameSource {
  public:
@@ -84,33 +64,25 @@ class VideoCaptureSource final : public FrameSource {
 class ImageFolderSource final : public FrameSource {
  public:
   ImageFolderSource(std::filesystem::path folder, std::vector<std::filesystem::path> files, double rate_hz, bool loop)
-      : folder_(std::move(folder)), files_(std::move(files)), pacer_(rate_hz), loop_(loop) {}
+      : folder_(std::move(folder)), files_(std::move(files)), playlist_(files_.size(), loop), pacer_(rate_hz) {}
   Result<Frame> next() override {
-    if (finished_) return Result<Frame>::error(describe() + ": end of input");
-    if (index_ >= files_.size()) {
-      if (!loop_) {
-        finished_ = true;
-        return Result<Frame>::error(describe() + ": end of input");
-      }
-      index_ = 0;
-    }
+    const auto at = playlist_.next();
+    if (!at) return Result<Frame>::error(describe() + ": end of input");
     pacer_.wait();
-    const auto& file = files_[index_++];
+    const auto& file = files_[*at];
     cv::Mat raw = cv::imread(file.string(), cv::IMREAD_UNCHANGED);
     auto bgr = to_bgr8(raw, file.filename().string());
     if (!bgr) return Result<Frame>::error(describe() + ": " + bgr.error() + " (corrupt or unreadable file)");
     return Frame{bgr.value(), now_ns(), seq_++};
   }
-  [[nodiscard]] bool finished() const override { return finished_; }
+  [[nodiscard]] bool finished() const override { return playlist_.finished(); }
   [[nodiscard]] std::string describe() const override { return "image folder '" + folder_.string() + "'"; }
 
  private:
   std::filesystem::path folder_;
   std::vector<std::filesystem::path> files_;
+  Playlist playlist_;
   Pacer pacer_;
-  bool loop_;
-  bool finished_ = false;
-  std::size_t index_ = 0;
   std::uint64_t seq_ = 0;
 };
 
@@ -131,16 +103,8 @@ Result<std::unique_ptr<FrameSource>> open_image_folder(const std::filesystem::pa
   std::error_code ec;
   if (!std::filesystem::is_directory(folder, ec)) return R::error("image folder '" + folder.string() + "': not a folder");
   if (!(rate_hz > 0)) return R::error("image folder: rate_hz must be positive");
-  std::vector<std::filesystem::path> files;
-  for (const auto& e : std::filesystem::directory_iterator(folder, ec)) {
-    std::string ext = e.path().extension().string();
-    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-    if (ext == ".png" || ext == ".jpg" || ext == ".jpeg" || ext == ".bmp" || ext == ".tif" || ext == ".tiff") {
-      files.push_back(e.path());
-    }
-  }
+  auto files = files_with_extension(folder, kImageExtensions);
   if (files.empty()) return R::error("image folder '" + folder.string() + "': no images");
-  std::sort(files.begin(), files.end());
   return std::unique_ptr<FrameSource>{std::make_unique<ImageFolderSource>(folder, std::move(files), rate_hz, loop)};
 }
 

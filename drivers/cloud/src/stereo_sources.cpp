@@ -6,8 +6,8 @@
 #include <iterator>
 #include <set>
 
-#include "pacer.h"
 #include "superion/drivers/frame_source.h"
+#include "superion/drivers/playlist.h"
 #include "superion/drivers/stereo.h"
 
 namespace superion::drivers {
@@ -16,19 +16,14 @@ namespace {
 class StereoFolderSource final : public CloudSource {
  public:
   StereoFolderSource(std::filesystem::path folder, std::vector<std::string> names, StereoCloudMaker maker, double rate_hz, bool loop)
-      : folder_(std::move(folder)), names_(std::move(names)), maker_(std::move(maker)), pacer_(rate_hz), loop_(loop) {}
+      : folder_(std::move(folder)), names_(std::move(names)), maker_(std::move(maker)), playlist_(names_.size(), loop),
+        pacer_(rate_hz) {}
 
   Result<CloudFrame> next() override {
-    if (finished_) return Result<CloudFrame>::error(describe() + ": end of input");
-    if (index_ >= names_.size()) {
-      if (!loop_) {
-        finished_ = true;
-        return Result<CloudFrame>::error(describe() + ": end of input");
-      }
-      index_ = 0;
-    }
+    const auto at = playlist_.next();
+    if (!at) return Result<CloudFrame>::error(describe() + ": end of input");
     pacer_.wait();
-    const std::string& name = names_[index_++];
+    const std::string& name = names_[*at];
     const cv::Mat left = cv::imread((folder_ / "left" / name).string(), cv::IMREAD_COLOR);
     const cv::Mat right = cv::imread((folder_ / "right" / name).string(), cv::IMREAD_COLOR);
     if (left.empty() || right.empty()) {
@@ -38,17 +33,15 @@ class StereoFolderSource final : public CloudSource {
     if (!cloud) return Result<CloudFrame>::error(describe() + ": " + name + ": " + cloud.error());
     return CloudFrame{cloud.value(), wall_now_ns(), seq_++, name};
   }
-  [[nodiscard]] bool finished() const override { return finished_; }
+  [[nodiscard]] bool finished() const override { return playlist_.finished(); }
   [[nodiscard]] std::string describe() const override { return "stereo folder '" + folder_.string() + "'"; }
 
  private:
   std::filesystem::path folder_;
   std::vector<std::string> names_;
   StereoCloudMaker maker_;
+  Playlist playlist_;
   Pacer pacer_;
-  bool loop_;
-  bool finished_ = false;
-  std::size_t index_ = 0;
   std::uint64_t seq_ = 0;
 };
 
@@ -78,11 +71,7 @@ class StereoDeviceSource final : public CloudSource {
   std::uint64_t seq_ = 0;
 };
 
-bool is_image(const std::filesystem::path& p) {
-  std::string ext = p.extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return ext == ".png" || ext == ".jpg" || ext == ".jpeg" || ext == ".bmp" || ext == ".tif" || ext == ".tiff" || ext == ".pgm" || ext == ".ppm";
-}
+bool is_image(const std::filesystem::path& p) { return has_extension(p, kImageExtensions); }
 
 }  // namespace
 

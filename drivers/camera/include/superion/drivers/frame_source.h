@@ -35,7 +35,7 @@ class FrameSource {
 // delivers (a live camera paces itself).
 Result<std::unique_ptr<FrameSource>> open_video_capture(const std::string& uri, double rate_hz = 0);
 
-// Every .png/.jpg/.jpeg/.bmp/.tif file of the folder in name order, at rate_hz.
+// Every image file of the folder (kImageExtensions of playlist.h) in name order, at rate_hz.
 Result<std::unique_ptr<FrameSource>> open_image_folder(const std::filesystem::path& folder, double rate_hz,
                                                        bool loop = false);
 
