@@ -9,6 +9,7 @@ add_executable(superion_vision_tests
   frame_test.cpp
   guided_matching_test.cpp
   homography_test.cpp
+  image_window_test.cpp
   otb_groundtruth_test.cpp
   phog_test.cpp
   quad_test.cpp
@@ -19,7 +20,9 @@ add_executable(superion_vision_tests
   track_metrics_test.cpp
   tracker_sequences_test.cpp
   tracker_test.cpp)
-target_include_directories(superion_vision_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/support ${CMAKE_CURRENT_SOURCE_DIR})
+# engine/vision/src: the tests of internal helpers (image_window.h).
+target_include_directories(superion_vision_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/support ${CMAKE_CURRENT_SOURCE_DIR}
+                           ${PROJECT_SOURCE_DIR}/engine/vision/src)
 target_link_libraries(superion_vision_tests PRIVATE
   superion::vision
   superion::warnings

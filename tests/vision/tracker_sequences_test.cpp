@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "superion/vision/kcf.h"
 #include "superion/vision/target_tracker.h"
 #include "superion/vision/track_metrics.h"
 #include "superion/vision/tracker_factory.h"
@@ -136,6 +137,28 @@ TEST_P(TrackerSequences, RecoversFromAPartialOcclusion) {
   const Scores s = run(GetParam().name, seq);
   EXPECT_GT(mean(s.iou, 25), 0.65) << GetParam().name << ": after the occlusion";
   EXPECT_GT(mean(s.iou, 0), 0.5) << GetParam().name;
+}
+
+// Our KCF with its options (here fDSST's interpolated scales): mean IoU over the sequence.
+double kcf_mean_iou(const KcfConfig& config, const Sequence& seq) {
+  TrackerOptions options;
+  options.kcf = config;
+  std::unique_ptr<Tracker> tracker = std::move(make_tracker("kcf", options)).value();
+  EXPECT_TRUE(tracker->init(seq.frame(0), seq.truth(0)).is_ok());
+  double sum = 0.0;
+  for (int k = 1; k < seq.frames; ++k) {
+    const Result<TrackerUpdate> u = tracker->update(seq.frame(k));
+    sum += u ? iou(u.value().box, seq.truth(k)) : 0.0;
+  }
+  return sum / (seq.frames - 1);
+}
+
+TEST(KcfOptions, InterpolatedScalesFollowAGrowingAndShrinkingPatch) {
+  const Sequence seq = make_sequence([](int k) { return 50.0 + 36.0 * std::sin(CV_PI * k / 39.0); },
+                                     [](int k) { return cv::Point2d{150 + 2.0 * k, 130}; }, false);
+  KcfConfig config;
+  config.scale.sampled_scales = 17;  // fDSST
+  EXPECT_GT(kcf_mean_iou(config, seq), 0.7);
 }
 
 std::vector<TrackerCase> all_cases() {

@@ -130,6 +130,12 @@ TEST(TrackerFactory, ValidateNamesTheKey) {
   o.kcf.scale.number_of_scales = 32;  // must be odd
   EXPECT_NE(message(o).find("trackers.kcf.scale.number_of_scales"), std::string::npos) << message(o);
   o = TrackerOptions{};
+  o.kcf.scale.sampled_scales = 16;  // must be odd
+  EXPECT_NE(message(o).find("trackers.kcf.scale.sampled_scales"), std::string::npos) << message(o);
+  o = TrackerOptions{};
+  o.kcf.scale.sampled_scales = 35;  // more than number_of_scales
+  EXPECT_NE(message(o).find("trackers.kcf.scale.sampled_scales"), std::string::npos) << message(o);
+  o = TrackerOptions{};
   o.kcf.lambda = std::nan("");
   EXPECT_NE(message(o).find("trackers.kcf.lambda"), std::string::npos) << message(o);
   o = TrackerOptions{};

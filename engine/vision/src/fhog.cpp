@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
 
 namespace superion::vision {
 namespace {
@@ -17,24 +18,48 @@ constexpr float kTextureWeight = 0.2357f;  // 1/sqrt(18): the energy features' s
 // Gradient magnitude and orientation votes accumulated into 18-bin cell histograms (bilinear in
 // space, linear in orientation). hist has cells_y x cells_x x 18 floats.
 void cell_histograms(const cv::Mat& image, int cell, int cells_x, int cells_y, std::vector<float>& hist) {
-  cv::Mat gray;
-  image.convertTo(gray, CV_32F);
-  cv::Mat dx, dy, magnitude, angle;
-  // Centred differences [-1 0 1] without smoothing: Dalal & Triggs found smoothing hurts.
-  cv::Sobel(gray, dx, CV_32F, 1, 0, 1, 1.0, 0.0, cv::BORDER_REPLICATE);
-  cv::Sobel(gray, dy, CV_32F, 0, 1, 1, 1.0, 0.0, cv::BORDER_REPLICATE);
+  // Centred differences [-1 0 1] without smoothing (Dalal & Triggs found smoothing hurts), the
+  // border replicated. One pass of our own instead of a conversion and two cv::Sobel calls, whose
+  // set-up costs more than the work on the small patches of the scale filter; the same values
+  // (differences of 8-bit or float pixels, one rounding each).
+  thread_local cv::Mat dx, dy, magnitude, angle;
+  dx.create(image.size(), CV_32F);
+  dy.create(image.size(), CV_32F);
+  const int w = image.cols, h = image.rows;
+  auto differences = [&](auto pixel_type) {
+    using P = decltype(pixel_type);
+    for (int y = 0; y < h; ++y) {
+      const P* row = image.ptr<P>(y);
+      const P* up = image.ptr<P>(std::max(y - 1, 0));
+      const P* down = image.ptr<P>(std::min(y + 1, h - 1));
+      float* gx = dx.ptr<float>(y);
+      float* gy = dy.ptr<float>(y);
+      for (int x = 0; x < w; ++x) {
+        gx[x] = float(row[std::min(x + 1, w - 1)]) - float(row[std::max(x - 1, 0)]);
+        gy[x] = float(down[x]) - float(up[x]);
+      }
+    }
+  };
+  if (image.depth() == CV_8U) {
+    differences(std::uint8_t{});
+  } else {
+    differences(float{});
+  }
   cv::cartToPolar(dx, dy, magnitude, angle, false);  // angle in [0, 2 pi)
 
   // Votes go into a grid padded by one cell on every side, so that no vote needs a bounds check;
   // the padding is dropped at the end (votes there belong to no cell of the output).
   const int padded_x = cells_x + 2, padded_y = cells_y + 2;
-  std::vector<float> padded(static_cast<std::size_t>(padded_x * padded_y * kSensitiveBins), 0.0f);
+  thread_local std::vector<float> padded;  // reused: no allocation per call
+  padded.assign(static_cast<std::size_t>(padded_x * padded_y * kSensitiveBins), 0.0f);
   const float bins_per_radian = float(kSensitiveBins / (2.0 * CV_PI));
   const float inv_cell = 1.0f / float(cell);
   const int width = cells_x * cell, height = cells_y * cell;
   // Per column: the left cell (padded index) and the weight of the right one, the same for every row.
-  std::vector<int> column_cell(static_cast<std::size_t>(width));
-  std::vector<float> column_weight(static_cast<std::size_t>(width));
+  thread_local std::vector<int> column_cell;
+  thread_local std::vector<float> column_weight;
+  column_cell.resize(static_cast<std::size_t>(width));
+  column_weight.resize(static_cast<std::size_t>(width));
   for (int x = 0; x < width; ++x) {
     // Cell coordinate of the pixel centre: cell c covers [c*cell, (c+1)*cell), its centre at c + 0.5.
     const float cx = (float(x) + 0.5f) * inv_cell - 0.5f;
@@ -56,7 +81,7 @@ void cell_histograms(const cv::Mat& image, int cell, int cells_x, int cells_y, s
       const float o = ang_row[x] * bins_per_radian;
       int b0 = int(o);
       const float wb1 = o - float(b0), wb0 = 1.0f - wb1;
-      b0 %= kSensitiveBins;
+      if (b0 >= kSensitiveBins) b0 -= kSensitiveBins;  // o can round up to exactly 18
       const int b1 = b0 + 1 == kSensitiveBins ? 0 : b0 + 1;
       const float wx1 = column_weight[std::size_t(x)], wx0 = 1.0f - wx1;
       const std::size_t left = std::size_t(column_cell[std::size_t(x)]) * kSensitiveBins;
@@ -85,11 +110,12 @@ void compute_fhog(const cv::Mat& image, int cell_size_px, std::vector<cv::Mat>& 
   CV_Assert(image.channels() == 1 && (image.depth() == CV_8U || image.depth() == CV_32F));
   CV_Assert(cell_size_px >= 1 && image.cols >= cell_size_px && image.rows >= cell_size_px);
   const int cells_x = image.cols / cell_size_px, cells_y = image.rows / cell_size_px;
-  std::vector<float> hist;
+  thread_local std::vector<float> hist;  // reused buffers: no allocation per call
   cell_histograms(image, cell_size_px, cells_x, cells_y, hist);
 
   // Energy of each cell: squared norm of its contrast-insensitive histogram (paper eq. 19's N).
-  std::vector<float> energy(std::size_t(cells_x) * cells_y);
+  thread_local std::vector<float> energy;
+  energy.resize(std::size_t(cells_x) * cells_y);
   for (std::size_t c = 0; c < energy.size(); ++c) {
     const float* h = &hist[c * kSensitiveBins];
     float e = 0.0f;
@@ -103,7 +129,9 @@ void compute_fhog(const cv::Mat& image, int cell_size_px, std::vector<cv::Mat>& 
   planes.resize(kFhogChannels);
   for (cv::Mat& p : planes) p.create(cells_y, cells_x, CV_32F);
   constexpr float kEps = 1e-4f;
+  std::array<float*, kFhogChannels> out{};  // row y of every plane
   for (int y = 0; y < cells_y; ++y) {
+    for (int c = 0; c < kFhogChannels; ++c) out[std::size_t(c)] = planes[std::size_t(c)].ptr<float>(y);
     for (int x = 0; x < cells_x; ++x) {
       // The four normalisation factors 1/N_{d,g}(i,j), d, g in {-1, +1} (paper eq. 20).
       std::array<float, 4> norm{};
@@ -125,14 +153,14 @@ void compute_fhog(const cv::Mat& image, int cell_size_px, std::vector<cv::Mat>& 
           sum += v;
           texture[n] += v;
         }
-        planes[b].at<float>(y, x) = 0.5f * sum;
+        out[std::size_t(b)][x] = 0.5f * sum;
       }
       for (int b = 0; b < kInsensitiveBins; ++b) {
         float sum = 0.0f;
         for (int n = 0; n < 4; ++n) sum += std::min((h[b] + h[b + kInsensitiveBins]) * norm[n], kTruncation);
-        planes[kSensitiveBins + b].at<float>(y, x) = 0.5f * sum;
+        out[std::size_t(kSensitiveBins + b)][x] = 0.5f * sum;
       }
-      for (int n = 0; n < 4; ++n) planes[kSensitiveBins + kInsensitiveBins + n].at<float>(y, x) = kTextureWeight * texture[n];
+      for (int n = 0; n < 4; ++n) out[std::size_t(kSensitiveBins + kInsensitiveBins + n)][x] = kTextureWeight * texture[std::size_t(n)];
     }
   }
 }

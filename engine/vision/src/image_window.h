@@ -3,6 +3,8 @@
 // Struck. Internal to the library.
 #include <opencv2/core.hpp>
 
+#include <vector>
+
 namespace superion::vision::detail {
 
 struct ImageWindow {
@@ -17,5 +19,12 @@ struct ImageWindow {
 // a displacement measured in the patch maps back to the frame without the rounding.
 ImageWindow sample_window(const cv::Mat& frame, const cv::Point2d& centre, const cv::Size2d& size,
                           const cv::Size& out_size);
+
+// CIE L*a*b* (D65, sRGB gamma) of every pixel of an 8-bit BGR image, appended to `planes` as three
+// CV_32F planes scaled as OpenCV's 8-bit Lab divided by 255, minus 0.5: L/100 - 0.5,
+// (a + 128)/255 - 0.5, (b + 128)/255 - 0.5, each in about [-0.5, 0.5]. Our own conversion, meant for
+// small images (the cell means of a patch): OpenCV's 8-bit BGR2Lab builds lookup tables on its first
+// call, about 145 ms on this machine, which a tracker's first frame would pay.
+void append_lab_planes(const cv::Mat& bgr8, std::vector<cv::Mat>& planes);
 
 }  // namespace superion::vision::detail

@@ -43,10 +43,11 @@ class Kcf final : public Tracker {
     target_size_ = box.size();
     centre_ = {box.x + 0.5 * box.width - 0.5, box.y + 0.5 * box.height - 0.5};  // pixel-centre coordinates
     scale_ = 1.0;
-    // Fixed template: the padded window, resampled so that sqrt(area) = template_size_px, in
-    // cells rounded up to sizes the DFT is fast for.
+    // Template: the padded window, shrunk so that sqrt(area) <= template_size_px (never enlarged:
+    // a small target is worked on at its own resolution, so the cost follows the target's size and
+    // upsampling adds no information), in cells rounded up to sizes the DFT is fast for.
     const cv::Size2d window{target_size_.width * (1.0 + config_.padding), target_size_.height * (1.0 + config_.padding)};
-    const double to_template = config_.template_size_px / std::sqrt(window.area());
+    const double to_template = std::min(1.0, config_.template_size_px / std::sqrt(window.area()));
     cells_ = {cv::getOptimalDFTSize(std::max(2, int(std::ceil(window.width * to_template / cell)))),
               cv::getOptimalDFTSize(std::max(2, int(std::ceil(window.height * to_template / cell))))};
     patch_size_ = {cells_.width * cell, cells_.height * cell};
@@ -58,7 +59,7 @@ class Kcf final : public Tracker {
     cv::dft(gaussian_labels(cells_, sigma), labels_spectrum_, cv::DFT_COMPLEX_OUTPUT);
     exclusion_radius_ = std::max(1, int(std::ceil(3.0 * sigma)));
 
-    model_ = features(frame, centre_, scale_).spectra;
+    model_ = features(frame, centre_).spectra;
     alpha_spectrum_ = train(model_);
     if (config_.scale.enabled) scale_filter_.init(frame, centre_, target_size_);
   }
@@ -66,7 +67,7 @@ class Kcf final : public Tracker {
   TrackerUpdate do_update(const cv::Mat& frame) override {
     // 1. Detection (eq. 22): the response over all cyclic shifts of the window at the last
     //    position, f(z) = F^-1(F(k^{xz}) . alpha^), and its peak, refined below a cell.
-    const Sample z = features(frame, centre_, scale_);
+    const Sample z = features(frame, centre_);
     cv::Mat k_spectrum, response_spectrum, response;
     cv::dft(gaussian_correlation(model_, z.spectra, config_.kernel_sigma), k_spectrum, cv::DFT_COMPLEX_OUTPUT);
     cv::mulSpectrums(k_spectrum, alpha_spectrum_, response_spectrum, 0);
@@ -83,7 +84,7 @@ class Kcf final : public Tracker {
 
     // 3. Learning at the new position and scale: new coefficients (eq. 17), then linear
     //    interpolation of the model and of the coefficients (sec. 5.4).
-    const Sample x = features(frame, centre_, scale_);
+    const Sample x = features(frame, centre_);
     const cv::Mat alpha = train(x.spectra);
     interpolate(model_, x.spectra, config_.interp_factor);
     cv::addWeighted(alpha_spectrum_, 1.0 - config_.interp_factor, alpha, config_.interp_factor, 0.0, alpha_spectrum_);
@@ -112,9 +113,9 @@ class Kcf final : public Tracker {
 
   // fHOG of the window at `centre` (window_size_ x scale frame px, resampled to the template),
   // times the cosine window, transformed.
-  Sample features(const cv::Mat& frame, const cv::Point2d& centre, double scale) {
-    const detail::ImageWindow w =
-        detail::sample_window(frame, centre, {window_size_.width * scale, window_size_.height * scale}, patch_size_);
+  Sample features(const cv::Mat& frame, const cv::Point2d& centre) {
+    const detail::ImageWindow w = detail::sample_window(
+        frame, centre, {window_size_.width * scale_, window_size_.height * scale_}, patch_size_);
     if (w.pixels.channels() == 1) {
       compute_fhog(w.pixels, config_.cell_size_px, planes_);
     } else {
@@ -123,11 +124,8 @@ class Kcf final : public Tracker {
       // Colour: the CIE Lab mean of every cell, centred and scaled to [-0.5, 0.5], as three more
       // channels (fHOG sees only grey edges; a bright or coloured target on texture needs this).
       // (Lab of the cell's mean colour: the cells are small, and it costs a 16th of the pixels.)
-      cv::resize(w.pixels, lab_, cells_, 0, 0, cv::INTER_AREA);
-      cv::cvtColor(lab_, lab_cells_, cv::COLOR_BGR2Lab);
-      lab_cells_.convertTo(lab_cells_, CV_32F, 1.0 / 255.0, -0.5);
-      cv::split(lab_cells_, lab_planes_);
-      planes_.insert(planes_.end(), lab_planes_.begin(), lab_planes_.end());
+      cv::resize(w.pixels, cell_colors_, cells_, 0, 0, cv::INTER_AREA);
+      detail::append_lab_planes(cell_colors_, planes_);
     }
     return {to_spectra(planes_, cosine_window_), w.centre, w.size};
   }
@@ -150,8 +148,8 @@ class Kcf final : public Tracker {
   cv::Mat cosine_window_, labels_spectrum_, alpha_spectrum_;
   FeatureSpectra model_;
   int exclusion_radius_ = 1;
-  std::vector<cv::Mat> planes_, lab_planes_;  // reused feature buffers
-  cv::Mat gray_, lab_, lab_cells_;
+  std::vector<cv::Mat> planes_;  // reused feature buffers
+  cv::Mat gray_, cell_colors_;
 };
 
 }  // namespace
@@ -161,6 +159,11 @@ void ScaleFilterConfig::validate(std::string_view prefix) const {
   if (number_of_scales % 2 == 0) {
     throw std::invalid_argument(detail::key_name(prefix, "number_of_scales") + " = " + std::to_string(number_of_scales) +
                                 " must be odd (the middle scale is the current one)");
+  }
+  detail::require_in_range(prefix, "sampled_scales", sampled_scales, 1, number_of_scales);
+  if (sampled_scales % 2 == 0) {
+    throw std::invalid_argument(detail::key_name(prefix, "sampled_scales") + " = " + std::to_string(sampled_scales) +
+                                " must be odd (the middle sample is the current scale)");
   }
   detail::require_above(prefix, "scale_step", scale_step, 1.0, 1.5);
   detail::require_above(prefix, "sigma_factor", sigma_factor, 0.0, 10.0);

@@ -107,14 +107,22 @@ Result<Phog> compute_phog(const cv::Mat& gray_patch, const PhogConfig& config) {
 }
 
 Result<Phog> compute_phog(const cv::Mat& frame, const cv::Rect2d& roi, const PhogConfig& config) {
-  const Result<cv::Mat> gray = to_gray8(frame);
-  if (!gray) return gray.status();
-  const cv::Rect2d clipped = clip_to_image(roi, gray.value().size());
+  if (Status s = check_frame(frame); !s) return s;
+  const cv::Rect2d clipped = clip_to_image(roi, frame.size());
   const cv::Rect pixels{cvRound(clipped.x), cvRound(clipped.y), cvRound(clipped.width), cvRound(clipped.height)};
-  const cv::Rect inside = pixels & cv::Rect{0, 0, gray.value().cols, gray.value().rows};
+  const cv::Rect inside = pixels & cv::Rect{0, 0, frame.cols, frame.rows};
   if (inside.width < kMinPatchSidePx || inside.height < kMinPatchSidePx) {
     return Result<Phog>::error("PHOG ROI has less than 4x4 pixels inside the frame");
   }
+  // Only the ROI is converted to grey (DAT checks a box on every frame; the frame can be much
+  // larger). Grey conversion is per pixel, so this is the same as cropping the grey frame.
+  if (frame.type() == CV_8UC3) {
+    cv::Mat gray;
+    cv::cvtColor(frame(inside), gray, cv::COLOR_BGR2GRAY);
+    return compute_phog(gray, config);
+  }
+  const Result<cv::Mat> gray = to_gray8(frame);
+  if (!gray) return gray.status();
   return compute_phog(gray.value()(inside), config);
 }
 

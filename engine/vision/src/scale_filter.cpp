@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <vector>
 
 #include "image_window.h"
@@ -34,7 +35,8 @@ cv::Mat summed_product(const cv::Mat& a, const cv::Mat& b) {
 }  // namespace
 
 void ScaleFilter::init(const cv::Mat& frame, const cv::Point2d& centre, const cv::Size2d& target_size) {
-  const int S = config_.number_of_scales;
+  const int S = config_.sampled_scales;
+  const int interpolated = config_.number_of_scales;
   base_size_ = target_size;
   // Fixed model area (the target's aspect), in whole fHOG cells (so that no pixel row or column
   // of the sample is left out of the features, which would shift it), at least one a side.
@@ -42,13 +44,24 @@ void ScaleFilter::init(const cv::Mat& frame, const cv::Point2d& centre, const cv
   model_size_ = {kScaleCellPx * std::max(1, int(std::lround(target_size.width * f / kScaleCellPx))),
                  kScaleCellPx * std::max(1, int(std::lround(target_size.height * f / kScaleCellPx)))};
 
+  // The S sampled scales are a^(n S_i / S), n = -(S-1)/2 .. (S-1)/2, over the range of the S_i
+  // interpolated ones a^m (fDSST; S = S_i is DSST). The label's width is DSST's, sigma_factor *
+  // sqrt(S_i) steps of a, whatever the sampling.
+  const double samples_per_step = double(S) / interpolated;
   factors_.create(1, S, CV_64F);
   cv::Mat labels(1, S, CV_32F);
-  const double sigma = config_.sigma_factor * std::sqrt(double(S));  // in scale steps
+  const double sigma = config_.sigma_factor * std::sqrt(double(interpolated)) * samples_per_step;  // in samples
   for (int i = 0; i < S; ++i) {
     const double n = double(i) - 0.5 * (S - 1);
-    factors_.at<double>(i) = std::pow(config_.scale_step, n);
+    factors_.at<double>(i) = std::pow(config_.scale_step, n / samples_per_step);
     labels.at<float>(i) = float(std::exp(-0.5 * n * n / (sigma * sigma)));
+  }
+  interpolated_factors_.create(1, interpolated, CV_64F);
+  interpolated_positions_.create(1, interpolated, CV_64F);
+  for (int m = 0; m < interpolated; ++m) {
+    const double e = double(m) - 0.5 * (interpolated - 1);
+    interpolated_factors_.at<double>(m) = std::pow(config_.scale_step, e);
+    interpolated_positions_.at<double>(m) = 0.5 * (S - 1) + e * samples_per_step;  // in samples
   }
   window_ = S >= 3 ? cv::Mat(1, S, CV_32F) : cv::Mat::ones(1, S, CV_32F);
   for (int i = 0; S >= 3 && i < S; ++i) window_.at<float>(i) = float(0.5 - 0.5 * std::cos(2.0 * CV_PI * (i + 1) / (S + 1)));
@@ -66,8 +79,8 @@ void ScaleFilter::init(const cv::Mat& frame, const cv::Point2d& centre, const cv
   learn(frame, centre, 1.0);
 }
 
-const cv::Mat& ScaleFilter::sample_spectra(const cv::Mat& frame, const cv::Point2d& centre, double scale) {
-  const int S = config_.number_of_scales;
+void ScaleFilter::prepare_window(const cv::Mat& frame, const cv::Point2d& centre, double scale) {
+  const int S = factors_.cols;
   const double largest = factors_.at<double>(S - 1);
   // Resample the largest window once to about model size x largest factor (area averaging), then
   // resample every scale's window out of it to the model size with an exact, sub-pixel affine map:
@@ -76,58 +89,62 @@ const cv::Mat& ScaleFilter::sample_spectra(const cv::Mat& frame, const cv::Point
   const cv::Size big_size{int(std::ceil(model_size_.width * largest)), int(std::ceil(model_size_.height * largest))};
   const ImageWindow big =
       sample_window(frame, centre, {base_size_.width * scale * largest, base_size_.height * scale * largest}, big_size);
-  // Grey for fHOG; with a colour frame also CIE Lab for three colour channels per cell, as in the
-  // translation filter.
-  cv::Mat big_gray = big.pixels, big_lab;
-  const bool color = big.pixels.channels() == 3;
-  if (color) {
-    cv::cvtColor(big.pixels, big_gray, cv::COLOR_BGR2GRAY);
-    cv::cvtColor(big.pixels, big_lab, cv::COLOR_BGR2Lab);
-  }
+  // Grey for fHOG; with a colour frame also the CIE Lab of each cell's mean colour (three colour
+  // channels per cell, as in the translation filter).
+  big_bgr_ = big.pixels;
+  big_gray_ = big.pixels;
+  if (big.pixels.channels() == 3) cv::cvtColor(big.pixels, big_gray_, cv::COLOR_BGR2GRAY);
   // Frame px per big px, per axis, and the big image's pixel of the (unrounded) centre.
-  const double ratio_x = big.size.width / big_gray.cols, ratio_y = big.size.height / big_gray.rows;
-  const double cx = 0.5 * (big_gray.cols - 1) + (centre.x - big.centre.x) / ratio_x;
-  const double cy = 0.5 * (big_gray.rows - 1) + (centre.y - big.centre.y) / ratio_y;
+  big_ratio_ = {big.size.width / big_gray_.cols, big.size.height / big_gray_.rows};
+  big_centre_ = {0.5 * (big_gray_.cols - 1) + (centre.x - big.centre.x) / big_ratio_.x,
+                 0.5 * (big_gray_.rows - 1) + (centre.y - big.centre.y) / big_ratio_.y};
+  window_scale_ = scale;
+}
 
-  cv::Mat& sample = sample_;
-  cv::Mat& lab_cells = lab_cells_;
-  std::vector<cv::Mat>& planes = planes_;
-  std::vector<cv::Mat>& lab_planes = lab_planes_;
-  cv::Mat& features = features_;
-  for (int i = 0; i < S; ++i) {
-    const double a = factors_.at<double>(i);
-    // Model pixel u maps to big pixel cx + (u - (W - 1) / 2) * f: the window of base x scale x a
-    // frame px spread over the model's W pixels.
-    const double fx = base_size_.width * scale * a / ratio_x / model_size_.width;
-    const double fy = base_size_.height * scale * a / ratio_y / model_size_.height;
-    const cv::Matx23d model_to_big{fx, 0.0, cx - fx * 0.5 * (model_size_.width - 1),
-                                   0.0, fy, cy - fy * 0.5 * (model_size_.height - 1)};
-    cv::warpAffine(big_gray, sample, model_to_big, model_size_, cv::INTER_LINEAR | cv::WARP_INVERSE_MAP,
+void ScaleFilter::sample_column(int i) {
+  const int S = factors_.cols;
+  const double a = factors_.at<double>(i);
+  // Model pixel u maps to big pixel cx + (u - (W - 1) / 2) * f: the window of base x scale x a
+  // frame px spread over the model's W pixels.
+  const double fx = base_size_.width * window_scale_ * a / big_ratio_.x / model_size_.width;
+  const double fy = base_size_.height * window_scale_ * a / big_ratio_.y / model_size_.height;
+  const cv::Matx23d model_to_big{fx, 0.0, big_centre_.x - fx * 0.5 * (model_size_.width - 1),
+                                 0.0, fy, big_centre_.y - fy * 0.5 * (model_size_.height - 1)};
+  cv::warpAffine(big_gray_, sample_, model_to_big, model_size_, cv::INTER_LINEAR | cv::WARP_INVERSE_MAP,
+                 cv::BORDER_REPLICATE);
+  compute_fhog(sample_, kScaleCellPx, planes_);
+  if (big_bgr_.channels() == 3) {
+    cv::warpAffine(big_bgr_, sample_, model_to_big, model_size_, cv::INTER_LINEAR | cv::WARP_INVERSE_MAP,
                    cv::BORDER_REPLICATE);
-    compute_fhog(sample, kScaleCellPx, planes);
-    if (color) {
-      cv::warpAffine(big_lab, sample, model_to_big, model_size_, cv::INTER_LINEAR | cv::WARP_INVERSE_MAP,
-                     cv::BORDER_REPLICATE);
-      cv::resize(sample, lab_cells, planes[0].size(), 0, 0, cv::INTER_AREA);
-      lab_cells.convertTo(lab_cells, CV_32F, 1.0 / 255.0, -0.5);
-      cv::split(lab_cells, lab_planes);
-      planes.insert(planes.end(), lab_planes.begin(), lab_planes.end());
-    }
-    const int per_plane = int(planes[0].total());
-    const int channels = int(planes.size());
-    if (i == 0) features.create(per_plane * channels, S, CV_32F);  // reallocates only on a new size
-    const float weight = window_.at<float>(i);
-    for (int c = 0; c < channels; ++c) {
-      const float* p = planes[c].ptr<float>();
-      for (int k = 0; k < per_plane; ++k) features.at<float>(c * per_plane + k, i) = weight * p[k];
-    }
+    cv::resize(sample_, cell_colors_, planes_[0].size(), 0, 0, cv::INTER_AREA);
+    append_lab_planes(cell_colors_, planes_);
   }
-  cv::dft(features, spectra_, cv::DFT_COMPLEX_OUTPUT | cv::DFT_ROWS);
+  const int per_plane = int(planes_[0].total());
+  const int channels = int(planes_.size());
+  raw_.create(per_plane * channels, S, CV_32F);  // reallocates only on a new size
+  for (int c = 0; c < channels; ++c) {
+    const float* p = planes_[c].ptr<float>();
+    for (int k = 0; k < per_plane; ++k) raw_.at<float>(c * per_plane + k, i) = p[k];
+  }
+}
+
+const cv::Mat& ScaleFilter::sample_spectra(const cv::Mat& frame, const cv::Point2d& centre, double scale) {
+  const int S = factors_.cols;
+  prepare_window(frame, centre, scale);
+  for (int i = 0; i < S; ++i) sample_column(i);
+  // The Hann window over the scales, then the DFT of every feature row over the scale axis.
+  features_.create(raw_.size(), CV_32F);
+  for (int r = 0; r < raw_.rows; ++r) {
+    const float* in = raw_.ptr<float>(r);
+    float* out = features_.ptr<float>(r);
+    for (int i = 0; i < S; ++i) out[i] = window_.at<float>(i) * in[i];
+  }
+  cv::dft(features_, spectra_, cv::DFT_COMPLEX_OUTPUT | cv::DFT_ROWS);
   return spectra_;
 }
 
 double ScaleFilter::estimate(const cv::Mat& frame, const cv::Point2d& centre, double scale) {
-  if (numerator_.empty() || config_.number_of_scales < 2) return scale;
+  if (numerator_.empty() || config_.sampled_scales < 2) return scale;
   const cv::Mat& z = sample_spectra(frame, centre, scale);
   last_sample_ = z;  // a view of spectra_: learn() runs before the next sample
   last_centre_ = centre;
@@ -140,11 +157,33 @@ double ScaleFilter::estimate(const cv::Mat& frame, const cv::Point2d& centre, do
   cv::split(response_spectrum, parts);
   for (cv::Mat& p : parts) p /= denominator;
   cv::merge(parts, response_spectrum);
-  cv::Mat response;
-  cv::idft(response_spectrum, response, cv::DFT_SCALE | cv::DFT_REAL_OUTPUT | cv::DFT_ROWS);
-  cv::Point best;
-  cv::minMaxLoc(response, nullptr, nullptr, nullptr, &best);
-  return std::clamp(scale * factors_.at<double>(best.x), min_scale_, max_scale_);
+  if (factors_.cols == interpolated_factors_.cols) {  // every scale sampled (DSST)
+    cv::Mat response;
+    cv::idft(response_spectrum, response, cv::DFT_SCALE | cv::DFT_REAL_OUTPUT | cv::DFT_ROWS);
+    cv::Point best;
+    cv::minMaxLoc(response, nullptr, nullptr, nullptr, &best);
+    return std::clamp(scale * factors_.at<double>(best.x), min_scale_, max_scale_);
+  }
+  // fDSST: the response's Fourier series (the band-limited interpolation of the S samples,
+  // R_k for |k| <= (S-1)/2, S odd) evaluated at the interpolated scales' positions t:
+  // y(t) = (R_0 + 2 sum_k Re(R_k e^{2 pi i k t / S})) / S.
+  const int S = factors_.cols;
+  const cv::Vec2f* R = response_spectrum.ptr<cv::Vec2f>();
+  int best = 0;
+  double best_value = -std::numeric_limits<double>::infinity();
+  for (int m = 0; m < interpolated_factors_.cols; ++m) {
+    const double t = interpolated_positions_.at<double>(m);
+    double value = R[0][0];
+    for (int k = 1; k <= (S - 1) / 2; ++k) {
+      const double phase = 2.0 * CV_PI * k * t / S;
+      value += 2.0 * (R[k][0] * std::cos(phase) - R[k][1] * std::sin(phase));
+    }
+    if (value > best_value) {
+      best_value = value;
+      best = m;
+    }
+  }
+  return std::clamp(scale * interpolated_factors_.at<double>(best), min_scale_, max_scale_);
 }
 
 void ScaleFilter::learn(const cv::Mat& frame, const cv::Point2d& centre, double scale) {

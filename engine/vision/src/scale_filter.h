@@ -29,11 +29,16 @@ class ScaleFilter {
   // the scales, transformed row by row (DFT over the scale axis).
   // The result is a view of spectra_, valid until the next call.
   const cv::Mat& sample_spectra(const cv::Mat& frame, const cv::Point2d& centre, double scale);
+  // The window around `centre` at `scale` that every column is resampled from (big_*).
+  void prepare_window(const cv::Mat& frame, const cv::Point2d& centre, double scale);
+  // The unweighted features of the sample at factors_[i] (of the prepared window) into raw_'s column i.
+  void sample_column(int i);
 
   ScaleFilterConfig config_;
   cv::Size2d base_size_;     // init's box, frame px
   cv::Size model_size_;      // px every scale sample is resampled to
-  cv::Mat factors_;          // 1 x S, a^n
+  cv::Mat factors_;          // 1 x S, the sampled scales (S = config.sampled_scales)
+  cv::Mat interpolated_factors_, interpolated_positions_;  // 1 x S_i: a^m, and where each lies in samples
   cv::Mat window_;           // 1 x S Hann weights
   cv::Mat labels_spectrum_;  // 1 x S complex, DFT of the Gaussian label centred on the middle scale
   cv::Mat numerator_;        // d x S complex, A = conj(G) . F (eq. 5a)
@@ -41,8 +46,14 @@ class ScaleFilter {
   double min_scale_ = 1.0, max_scale_ = 1.0;
   // Buffers reused from frame to frame: the d x S matrices exceed glibc's mmap threshold, and
   // allocating them per call costs page faults every frame.
-  cv::Mat features_, spectra_, sample_, lab_cells_;
-  std::vector<cv::Mat> planes_, lab_planes_;
+  // raw_: d x S, the samples' features before the Hann window.
+  cv::Mat raw_, features_, spectra_, sample_, cell_colors_;
+  // The prepared window (grey and the frame's own type), frame px per window px on each axis, the
+  // window pixel of the requested centre, and the scale it was prepared for.
+  cv::Mat big_gray_, big_bgr_;
+  cv::Point2d big_ratio_, big_centre_;
+  double window_scale_ = 1.0;
+  std::vector<cv::Mat> planes_;
   // The last estimate's sample: learn() at the same centre and scale (the scale did not change)
   // reuses it instead of sampling the same window again.
   cv::Mat last_sample_;

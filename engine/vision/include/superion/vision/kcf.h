@@ -16,6 +16,11 @@ struct ScaleFilterConfig {
   bool enabled = true;               // false: fixed box size (plain KCF)
   int number_of_scales = 33;         // S, odd, [1, 65]
   double scale_step = 1.02;          // a: the scales are a^n, n = -(S-1)/2 .. (S-1)/2, (1, 1.5]
+  // fDSST (Danelljan et al., TPAMI 2017, sec. 4.2): only this many scales are sampled, spread over
+  // the same range (step a^(S/S_s)), and the response is interpolated to the S scales by its
+  // Fourier series. Odd, [1, S]; = S (default): plain DSST, every scale sampled. (17, fDSST's value,
+  // halves the scale filter's cost but lost accuracy on our Bag sequence; docs/vision.md.)
+  int sampled_scales = 33;
   double sigma_factor = 0.25;        // label std = sigma_factor * sqrt(S) scale steps, (0, 10]
   double lambda = 0.01;              // regularisation, (0, 1]
   double learning_rate = 0.025;      // model interpolation factor, (0, 1]
@@ -29,8 +34,9 @@ struct ScaleFilterConfig {
 struct KcfConfig {  // defaults are the paper's HOG settings (TPAMI 2015, Table 1 / sec. 6)
   int cell_size_px = 4;              // fHOG cell side, in template pixels, [1, 16]
   double padding = 1.5;              // the window is (1 + padding) x the target, [0, 5]
-  // Fixed template: the window is resampled so that the sqrt of its area is this many pixels, then
-  // cut into cells. Bounds the cost per frame whatever the target size. [32, 512]
+  // Template: a window larger than this (sqrt of its area, frame px) is shrunk to it, a smaller
+  // one kept at its own resolution, then cut into cells. Bounds the cost per frame for a large
+  // target; a small target costs less. [32, 512]
   double template_size_px = 128.0;
   double kernel_sigma = 0.5;         // Gaussian kernel bandwidth (eq. 31), (0, 10]
   double lambda = 1e-4;              // ridge regularisation (eq. 17), (0, 1]
