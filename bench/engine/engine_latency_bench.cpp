@@ -76,11 +76,16 @@ std::vector<transport::Sample<T>> take_all(transport::Reader<T>& r) {
 int main(int argc, char** argv) {
   CLI::App app{"bench-engine-latency: AUV engine camera frame -> velocity command latency, on loopback"};
   int domain = 109;
-  std::string tracker = "opencv-kcf", engine_bin, sim_bin;
+  std::string tracker = "kcf", engine_bin, sim_bin;
+  int redetect_interval = 150;  // DAT's default: a periodic re-detection every 150 frames
   double duration_s = 30, camera_rate = 10;
   int realtime_priority = 0;
   app.add_option("-d,--domain", domain, "DDS domain id")->capture_default_str()->check(CLI::Range(0, 232));
   app.add_option("--tracker", tracker, "DAT tracker (a name of vision::tracker_names())")->capture_default_str();
+  app.add_option("--redetect-interval", redetect_interval,
+                 "DAT's redetect_interval_frames (0: no periodic re-detection, whose SIFT runs on the frame's path)")
+      ->capture_default_str()
+      ->check(CLI::Range(0, 100000));
   app.add_option("--duration", duration_s, "seconds of servoing measured")->capture_default_str()->check(CLI::Range(5.0, 600.0));
   app.add_option("--camera-rate", camera_rate, "simulated camera frames per second")->capture_default_str()->check(CLI::Range(1.0, 60.0));
   app.add_option("--realtime-priority", realtime_priority, "the engine's engine.realtime_priority (SCHED_FIFO; 0: off)")
@@ -100,9 +105,10 @@ int main(int argc, char** argv) {
         "engine: {{name: bench-engine, roles: [auv]{}}}\n"
         "auv:\n  camera: {{source: dds, topic: rt/superion/auv/camera/image}}\n"
         "  preview: {{rate_hz: 5, width_px: 320, jpeg_quality: 70}}\n"
-        "  dat: {{tracker: {}, phog_loss_threshold: 0.8, working_scale: 1.0}}\n"
+        "  dat: {{tracker: {}, phog_loss_threshold: 0.8, working_scale: 1.0, redetect_interval_frames: {}}}\n"
         "  ibvs: {{desired: {{size: fraction_of_width, width_fraction: 0.2}}}}\n",
-        realtime_priority > 0 ? fmt::format(", realtime_priority: {}", realtime_priority) : std::string{}, tracker);
+        realtime_priority > 0 ? fmt::format(", realtime_priority: {}", realtime_priority) : std::string{}, tracker,
+        redetect_interval);
     Child sim({sim_bin, "-d", std::to_string(domain), "--no-hrov", "--camera-rate", fmt::format("{}", camera_rate)},
               (work / "sim.log").string());
     Child engine({engine_bin, "-d", std::to_string(domain), "-c", config.string()}, (work / "engine.log").string());
@@ -188,10 +194,10 @@ int main(int argc, char** argv) {
       }
     }
     std::cout << fmt::format(
-                     R"({{"tracker": "{}", "realtime_priority": {}, "camera_rate_hz": {}, "image": "640x480", "frames": {}, "tracked_frames": {}, )"
+                     R"({{"tracker": "{}", "redetect_interval_frames": {}, "realtime_priority": {}, "camera_rate_hz": {}, "image": "640x480", "frames": {}, "tracked_frames": {}, )"
                      R"("tracked_frames_with_command": {}, "frame_to_command_ms": {}, "frame_to_command_received_ms": {}, "dat_processing_ms": {}, )"
                      R"("repeat_steps": {}}})",
-                     tracker, realtime_priority, camera_rate, frames, tracked, latency_ms.size(), json(stats_of(latency_ms)), json(stats_of(received_ms)), json(stats_of(dat)), ticks)
+                     tracker, redetect_interval, realtime_priority, camera_rate, frames, tracked, latency_ms.size(), json(stats_of(latency_ms)), json(stats_of(received_ms)), json(stats_of(dat)), ticks)
               << std::endl;
     std::filesystem::remove_all(work);
     return latency_ms.empty() ? 1 : 0;
