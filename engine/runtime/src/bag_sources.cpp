@@ -42,23 +42,30 @@ class BagTopic {
     return BagTopic(folder, std::move(reader).value(), ros, rate, loop);
   }
 
-  // The next stored message of the topic (paced); nothing at the end.
-  Result<std::optional<bag::BagMessage>> next() {
+  // The next stored message of the topic (paced). At the end of a bag played once: the error
+  // "<bag> <topic>: end of input", and finished() from then on.
+  Result<bag::BagMessage> next() {
+    using R = Result<bag::BagMessage>;
+    if (finished_) return R::error(describe() + ": end of input");
     bag::BagMessage m;
     for (;;) {
       auto more = reader_->next(m);
-      if (!more) return Result<std::optional<bag::BagMessage>>::error(describe() + ": " + more.error());
+      if (!more) return R::error(describe() + ": " + more.error());
       if (!more.value()) {
-        if (!loop_) return std::optional<bag::BagMessage>{};
-        if (Status s = reader_->seek(0); !s) return Result<std::optional<bag::BagMessage>>::error(describe() + ": " + s.message());
+        if (!loop_) {
+          finished_ = true;
+          return R::error(describe() + ": end of input");
+        }
+        if (Status s = reader_->seek(0); !s) return R::error(describe() + ": " + s.message());
         first_ns_ = -1;
         continue;
       }
       if (m.topic != topic_) continue;
       pace(m.receive_timestamp_ns);
-      return std::optional<bag::BagMessage>{std::move(m)};
+      return m;
     }
   }
+  [[nodiscard]] bool finished() const { return finished_; }
   [[nodiscard]] std::string describe() const { return "bag '" + folder_.string() + "' " + topic_; }
 
  private:
@@ -79,6 +86,7 @@ class BagTopic {
   std::string topic_;
   double rate_;
   bool loop_;
+  bool finished_ = false;
   std::int64_t first_ns_ = -1;
   Clock::time_point start_;
 };
@@ -92,26 +100,20 @@ class BagFrameSource final : public drivers::FrameSource {
  public:
   explicit BagFrameSource(BagTopic topic) : topic_(std::move(topic)) {}
   Result<drivers::Frame> next() override {
-    if (finished_) return Result<drivers::Frame>::error(describe() + ": end of input");
     auto m = topic_.next();
     if (!m) return m.status();
-    if (!m.value()) {
-      finished_ = true;
-      return Result<drivers::Frame>::error(describe() + ": end of input");
-    }
-    const bag::BagMessage& bm = *m.value();
+    const bag::BagMessage& bm = m.value();
     auto image = transport::from_cdr<msg::Image>(bm.data);
     if (!image) return Result<drivers::Frame>::error(describe() + ": message at " + std::to_string(bm.receive_timestamp_ns) + " ns: " + image.error());
     auto bgr = image_to_bgr(image.value());
     if (!bgr) return Result<drivers::Frame>::error(describe() + ": " + bgr.error());
     return drivers::Frame{bgr.value(), stamp_of(image.value().header, bm), seq_++};
   }
-  [[nodiscard]] bool finished() const override { return finished_; }
+  [[nodiscard]] bool finished() const override { return topic_.finished(); }
   [[nodiscard]] std::string describe() const override { return topic_.describe(); }
 
  private:
   BagTopic topic_;
-  bool finished_ = false;
   std::uint64_t seq_ = 0;
 };
 
@@ -119,26 +121,20 @@ class BagCloudSource final : public drivers::CloudSource {
  public:
   explicit BagCloudSource(BagTopic topic) : topic_(std::move(topic)) {}
   Result<drivers::CloudFrame> next() override {
-    if (finished_) return Result<drivers::CloudFrame>::error(describe() + ": end of input");
     auto m = topic_.next();
     if (!m) return m.status();
-    if (!m.value()) {
-      finished_ = true;
-      return Result<drivers::CloudFrame>::error(describe() + ": end of input");
-    }
-    const bag::BagMessage& bm = *m.value();
+    const bag::BagMessage& bm = m.value();
     auto message = transport::from_cdr<msg::PointCloud2>(bm.data);
     if (!message) return Result<drivers::CloudFrame>::error(describe() + ": " + message.error());
     auto cloud = std::make_shared<recognition::InputCloud>();
     if (Status s = transport::from_cloud_msg(message.value(), *cloud); !s) return Result<drivers::CloudFrame>::error(describe() + ": " + s.message());
     return drivers::CloudFrame{cloud, stamp_of(message.value().header, bm), seq_++, "message " + std::to_string(seq_)};
   }
-  [[nodiscard]] bool finished() const override { return finished_; }
+  [[nodiscard]] bool finished() const override { return topic_.finished(); }
   [[nodiscard]] std::string describe() const override { return topic_.describe(); }
 
  private:
   BagTopic topic_;
-  bool finished_ = false;
   std::uint64_t seq_ = 0;
 };
 
