@@ -181,7 +181,7 @@ int main(int argc, char** argv) {
       }
     }
     for (const auto& s : take_all(track)) modes[transport::to_ns(s.data.header.stamp)] = s.data.mode;
-    std::vector<double> latency_ms, received_ms, dat;
+    std::vector<double> latency_ms, received_ms, dat, outside_dat;
     std::size_t frames = 0, tracked = 0;
     for (const auto& [stamp, mode] : modes) {
       ++frames;
@@ -191,13 +191,16 @@ int main(int argc, char** argv) {
       if (const auto it = command_at.find(stamp); it != command_at.end()) {
         latency_ms.push_back(static_cast<double>(it->second.first - stamp) / 1e6);
         received_ms.push_back(static_cast<double>(it->second.second - stamp) / 1e6);
+        // The rest of the path: the frame's transfer and copy, the IBVS step, the writes.
+        outside_dat.push_back(latency_ms.back() - dat.back());
       }
     }
     std::cout << fmt::format(
                      R"({{"tracker": "{}", "redetect_interval_frames": {}, "realtime_priority": {}, "camera_rate_hz": {}, "image": "640x480", "frames": {}, "tracked_frames": {}, )"
                      R"("tracked_frames_with_command": {}, "frame_to_command_ms": {}, "frame_to_command_received_ms": {}, "dat_processing_ms": {}, )"
-                     R"("repeat_steps": {}}})",
-                     tracker, redetect_interval, realtime_priority, camera_rate, frames, tracked, latency_ms.size(), json(stats_of(latency_ms)), json(stats_of(received_ms)), json(stats_of(dat)), ticks)
+                     R"("outside_dat_ms": {}, "repeat_steps": {}}})",
+                     tracker, redetect_interval, realtime_priority, camera_rate, frames, tracked, latency_ms.size(), json(stats_of(latency_ms)),
+                     json(stats_of(received_ms)), json(stats_of(dat)), json(stats_of(outside_dat)), ticks)
               << std::endl;
     std::filesystem::remove_all(work);
     return latency_ms.empty() ? 1 : 0;

@@ -100,16 +100,66 @@ INSTANTIATE_TEST_SUITE_P(AllTrackers, DatTest, ::testing::ValuesIn(tracker_names
                            return name;
                          });
 
-TEST(Dat, PeriodicRedetectionRunsTheDetector) {
+TEST(Dat, PeriodicRedetectionRunsAfterTheFramesResult) {
   const Scene scene;
   TargetTrackerConfig c;
   c.redetect_interval_frames = 3;
   TargetTracker dat(c);
   ASSERT_TRUE(dat.start(scene.frame({100, 80}), Scene::box({100, 80})).is_ok());
-  std::vector<TrackMode> modes;
-  for (int k = 1; k <= 6; ++k) modes.push_back(dat.process(scene.frame({100 + k, 80})).mode);
-  EXPECT_EQ(modes, (std::vector<TrackMode>{TrackMode::track, TrackMode::track, TrackMode::detect, TrackMode::track,
-                                           TrackMode::track, TrackMode::detect}));
+  // The due frame's result is the tracker's (no detection on its path); finish_frame() then runs
+  // the re-detection on that frame and restarts the tracker at the detected box.
+  for (int k = 1; k <= 2; ++k) {
+    const TrackFrame r = dat.process(scene.frame({100 + k, 80}));
+    EXPECT_EQ(r.mode, TrackMode::track);
+    EXPECT_FALSE(r.detection_ran);
+    const FrameFollowUp after = dat.finish_frame();
+    EXPECT_TRUE(after.learned);
+    EXPECT_FALSE(after.detection_ran);
+  }
+  const TrackFrame due = dat.process(scene.frame({103, 80}));
+  EXPECT_EQ(due.mode, TrackMode::track);
+  EXPECT_FALSE(due.detection_ran);
+  EXPECT_TRUE(dat.frame_pending());
+  const FrameFollowUp after = dat.finish_frame();
+  EXPECT_TRUE(after.detection_ran);
+  EXPECT_TRUE(after.corrected) << after.note;
+  EXPECT_GT(after.inliers, 0);
+  EXPECT_FALSE(dat.frame_pending());
+  EXPECT_FALSE(dat.finish_frame().detection_ran);  // nothing left to do
+  EXPECT_EQ(dat.process(scene.frame({104, 80})).mode, TrackMode::track);
+}
+
+TEST(Dat, WithoutFinishFrameTheNextFrameFinishesThePreviousOne) {
+  const Scene scene;
+  TargetTrackerConfig c;
+  c.redetect_interval_frames = 3;
+  TargetTracker dat(c);
+  ASSERT_TRUE(dat.start(scene.frame({100, 80}), Scene::box({100, 80})).is_ok());
+  std::vector<bool> detections;
+  for (int k = 1; k <= 7; ++k) {
+    const TrackFrame r = dat.process(scene.frame({100 + k, 80}));
+    EXPECT_EQ(r.mode, TrackMode::track) << k << ": " << r.note;
+    detections.push_back(r.detection_ran);
+  }
+  // Due on frames 3 and 6, run when frames 4 and 7 come.
+  EXPECT_EQ(detections, (std::vector<bool>{false, false, false, true, false, false, true}));
+}
+
+TEST(Dat, SplitAndWholeStepsGiveTheSameTrack) {
+  const Scene scene;
+  TargetTracker split, whole;
+  ASSERT_TRUE(split.start(scene.frame({100, 80}), Scene::box({100, 80})).is_ok());
+  ASSERT_TRUE(whole.start(scene.frame({100, 80}), Scene::box({100, 80})).is_ok());
+  for (int k = 1; k <= 10; ++k) {
+    const cv::Mat frame = scene.frame({100 + 2 * k, 80 + k});
+    const TrackFrame a = split.process(frame);
+    split.finish_frame();
+    const TrackFrame b = whole.process(frame);
+    EXPECT_EQ(a.mode, b.mode);
+    EXPECT_DOUBLE_EQ(a.box.x, b.box.x) << k;
+    EXPECT_DOUBLE_EQ(a.box.y, b.box.y) << k;
+    EXPECT_DOUBLE_EQ(a.box.width, b.box.width) << k;
+  }
 }
 
 TEST(Dat, FrameSizeChangeSearchesAgainAtTheNewSize) {

@@ -46,6 +46,27 @@ TEST_P(TrackerTest, FollowsAMovingPatch) {
   EXPECT_GT(worst, 0.6);
 }
 
+TEST_P(TrackerTest, EstimateThenLearnIsUpdate) {
+  Result<std::unique_ptr<Tracker>> other = make_tracker(GetParam());
+  ASSERT_TRUE(other.is_ok());
+  Tracker& split = *other.value();
+  ASSERT_TRUE(tracker_->init(frame(0), truth(0)).is_ok());
+  ASSERT_TRUE(split.init(frame(0), truth(0)).is_ok());
+  for (int k = 1; k <= 12; ++k) {
+    const Result<TrackerUpdate> whole = tracker_->update(frame(k));
+    // Every other frame the learning is left to the next estimate: it must not be lost.
+    const Result<TrackerUpdate> half = split.estimate(frame(k));
+    ASSERT_TRUE(whole.is_ok() && half.is_ok());
+    if (k % 2 == 0) ASSERT_TRUE(split.learn().is_ok());
+    EXPECT_FALSE(split.learning_pending() && k % 2 == 0);
+    EXPECT_DOUBLE_EQ(whole.value().box.x, half.value().box.x) << "frame " << k;
+    EXPECT_DOUBLE_EQ(whole.value().box.y, half.value().box.y) << "frame " << k;
+    EXPECT_DOUBLE_EQ(whole.value().box.width, half.value().box.width) << "frame " << k;
+  }
+  EXPECT_TRUE(split.learn().is_ok());
+  EXPECT_FALSE(split.learning_pending());
+}
+
 TEST_P(TrackerTest, AcceptsGrayAnd16BitFrames) {
   cv::Mat gray, gray16;
   cv::cvtColor(frame(0), gray, cv::COLOR_BGR2GRAY);

@@ -138,8 +138,9 @@ struct AuvPipeline::Impl {
                                 : std::string{"target accepted for tracking, but textureless: it cannot be re-detected"});
   }
 
-  // A frame: DAT, then at once the IBVS step and its velocity command (the latency that matters),
-  // then the states; the preview is handed to its own thread. No copy of the frame is made here.
+  // A frame: DAT's estimate, then at once the IBVS step and its velocity command (the latency that
+  // matters), then the states, then the rest of DAT's work on the frame (learning, a periodic
+  // re-detection); the preview is handed to its own thread. No copy of the frame is made here.
   void on_frame(const cv::Mat& bgr, std::int64_t stamp) {
     frame_meter.tick();
     last_frame_received_s = wall_s();
@@ -156,6 +157,10 @@ struct AuvPipeline::Impl {
       last_track_time_s = cfg.camera.source == "bag" ? last_frame_received_s : static_cast<double>(stamp) * 1e-9;
       control(stamp);
       track_writer.write(to_track_state(tf, header(stamp, "camera")));
+      // Off the frame's path: the tracker's learning and a due periodic re-detection, after the
+      // command and the states are out.
+      const vision::FrameFollowUp follow_up = tracker.finish_frame();
+      if (!follow_up.note.empty()) spdlog::debug("DAT: {}", follow_up.note);
     }
     preview.offer(bgr, stamp);
   }

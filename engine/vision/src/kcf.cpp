@@ -82,26 +82,34 @@ class Kcf final : public Tracker {
     // 2. Scale (DSST) at the new position.
     if (config_.scale.enabled) scale_ = scale_filter_.estimate(frame, centre_, scale_);
 
-    // 3. Learning at the new position and scale: new coefficients (eq. 17), then linear
-    //    interpolation of the model and of the coefficients (sec. 5.4).
-    const Sample x = features(frame, centre_);
-    const cv::Mat alpha = train(x.spectra);
-    interpolate(model_, x.spectra, config_.interp_factor);
-    cv::addWeighted(alpha_spectrum_, 1.0 - config_.interp_factor, alpha, config_.interp_factor, 0.0, alpha_spectrum_);
-    if (config_.scale.enabled) scale_filter_.learn(frame, centre_, scale_);
-
     TrackerUpdate result;
     const cv::Size2d size{target_size_.width * scale_, target_size_.height * scale_};
     result.box = {centre_.x + 0.5 - 0.5 * size.width, centre_.y + 0.5 - 0.5 * size.height, size.width, size.height};
     result.confidence = float(peak.value);
     result.psr = float(peak.psr);
     result.ok = std::isfinite(peak.value) && std::isfinite(peak.psr);
+    learn_frame_ = frame;  // a reference: learning at the new position and scale comes in do_learn
     return result;
+  }
+
+  [[nodiscard]] bool splits_learning() const override { return true; }
+
+  // 3. Learning at the estimated position and scale: new coefficients (eq. 17), then linear
+  //    interpolation of the model and of the coefficients (sec. 5.4).
+  void do_learn() override {
+    const cv::Mat frame = std::move(learn_frame_);
+    learn_frame_.release();
+    const Sample x = features(frame, centre_);
+    const cv::Mat alpha = train(x.spectra);
+    interpolate(model_, x.spectra, config_.interp_factor);
+    cv::addWeighted(alpha_spectrum_, 1.0 - config_.interp_factor, alpha, config_.interp_factor, 0.0, alpha_spectrum_);
+    if (config_.scale.enabled) scale_filter_.learn(frame, centre_, scale_);
   }
 
   void do_reset() override {
     model_ = {};
     alpha_spectrum_.release();
+    learn_frame_.release();
   }
 
  private:
@@ -150,6 +158,7 @@ class Kcf final : public Tracker {
   int exclusion_radius_ = 1;
   std::vector<cv::Mat> planes_;  // reused feature buffers
   cv::Mat gray_, cell_colors_;
+  cv::Mat learn_frame_;  // the estimated frame until do_learn
 };
 
 }  // namespace

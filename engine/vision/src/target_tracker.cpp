@@ -82,6 +82,7 @@ TargetTracker& TargetTracker::operator=(TargetTracker&&) noexcept = default;
 TargetTracker::~TargetTracker() = default;
 
 void TargetTracker::reset() {
+  pending_frame_.reset();
   model_.reset();
   detector_.reset();
   tracker_->reset();
@@ -107,6 +108,7 @@ Result<TrackFrame> TargetTracker::start(const cv::Mat& frame, const cv::Rect2d& 
     append_note(result, "textureless ROI (" + std::to_string(model.value().quality.keypoints) + " SIFT keypoints, " +
                             std::to_string(config_.model.min_keypoints) + " needed): tracking only, no re-detection");
   }
+  pending_frame_.reset();  // the old target's learning and re-detection no longer apply
   model_ = std::make_unique<TargetModel>(std::move(model.value()));
   tracker_ = std::move(tracker);
   detector_ = std::move(detector);
@@ -131,6 +133,16 @@ TrackFrame TargetTracker::process(const cv::Mat& frame) {
     r.processing_time_ms = elapsed_ms(start);
     return r;
   };
+  if (pending_frame_) {
+    // The previous frame was not finished by the caller: finish it now, and say what its
+    // re-detection did on this frame's result.
+    const FrameFollowUp previous = finish_frame();
+    if (previous.detection_ran) {
+      result.detection_ran = true;
+      result.inliers = previous.inliers;
+      append_note(result, "previous frame: " + previous.note);
+    }
+  }
   if (!started()) {
     result.note = "no target: call start() with the operator's ROI";
     return finish(result);
@@ -150,17 +162,12 @@ TrackFrame TargetTracker::process(const cv::Mat& frame) {
 }
 
 TrackFrame TargetTracker::step(const cv::Mat& frame, TrackFrame result) {
-  // 1. Periodic re-detection corrects the tracker's drift; when it fails the tracker carries on.
-  if (state_ == State::tracking && config_.redetect_interval_frames > 0 && detector_.has_model() &&
-      ++frames_since_detection_ >= config_.redetect_interval_frames) {
-    frames_since_detection_ = 0;
-    const Result<DetectionResult> detection = detector_.detect(frame);
-    result.detection_ran = true;
-    if (detection && detection.value().found) {
-      adopt_detection(frame, detection.value(), result);
-      return result;
-    }
-  }
+  // 1. A periodic re-detection (drift correction) is due: it runs on this frame in finish_frame(),
+  //    after the caller has acted on the tracker's box.
+  const bool redetect = state_ == State::tracking && config_.redetect_interval_frames > 0 && detector_.has_model() &&
+                        ++frames_since_detection_ >= config_.redetect_interval_frames;
+  if (redetect) frames_since_detection_ = 0;
+  pending_frame_ = PendingFrame{frame, redetect};
 
   // 2. The tracker's hypothesis, verified: the tracker is confident, the box is inside the image
   //    and its PHOG is close to the model's.
@@ -168,7 +175,7 @@ TrackFrame TargetTracker::step(const cv::Mat& frame, TrackFrame result) {
   cv::Rect2d box;
   if (!tracker_->initialized()) {
     cause = "no tracker running";
-  } else if (const Result<TrackerUpdate> update = tracker_->update(frame); !update) {
+  } else if (const Result<TrackerUpdate> update = tracker_->estimate(frame); !update) {
     cause = update.error();
   } else {
     result.tracker_confidence = update.value().confidence;
@@ -240,6 +247,40 @@ std::optional<std::string> TargetTracker::loss_cause(const cv::Mat& frame, const
     return "PHOG distance " + std::to_string(distance) + " > " + std::to_string(config_.phog_loss_threshold);
   }
   return std::nullopt;
+}
+
+FrameFollowUp TargetTracker::finish_frame() {
+  FrameFollowUp out;
+  if (!pending_frame_) return out;
+  const Clock::time_point start = Clock::now();
+  const PendingFrame pending = std::move(*pending_frame_);
+  pending_frame_.reset();
+  if (tracker_->learning_pending()) {
+    if (Status s = tracker_->learn(); !s) {
+      out.note = "tracker learning: " + s.message();  // the tracker is reset: the next frame searches
+    } else {
+      out.learned = true;
+    }
+  }
+  // Only while still tracking: a track lost on that frame has searched already.
+  if (pending.redetect && state_ == State::tracking && detector_.has_model()) {
+    out.detection_ran = true;
+    const Result<DetectionResult> detection = detector_.detect(pending.frame);
+    if (!detection) {
+      out.note = "periodic re-detection: " + detection.error();
+    } else if (!detection.value().found) {
+      out.inliers = detection.value().inliers;
+      out.note = "periodic re-detection did not find the target (" + detection.value().reason + "); the tracker carries on";
+    } else {
+      TrackFrame adopted;
+      out.corrected = adopt_detection(pending.frame, detection.value(), adopted);
+      out.inliers = detection.value().inliers;
+      out.note = out.corrected ? "periodic re-detection: tracker restarted at the detected box"
+                               : "periodic re-detection found the target, but " + adopted.note;
+    }
+  }
+  out.processing_time_ms = elapsed_ms(start);
+  return out;
 }
 
 bool TargetTracker::adopt_detection(const cv::Mat& frame, const DetectionResult& detection, TrackFrame& result) {

@@ -42,6 +42,26 @@ Status Tracker::init(const cv::Mat& frame, const cv::Rect2d& box) {
 }
 
 Result<TrackerUpdate> Tracker::update(const cv::Mat& frame) {
+  Result<TrackerUpdate> result = estimate(frame);
+  if (!result) return result;
+  if (Status s = learn(); !s) return Result<TrackerUpdate>::error(s.message());
+  return result;
+}
+
+Status Tracker::learn() {
+  if (!learning_pending_) return Status::ok();
+  learning_pending_ = false;
+  try {
+    do_learn();
+  } catch (const cv::Exception& e) {
+    reset();
+    return Status::error(std::string{name()} + ": learning failed: " + e.what());
+  }
+  return Status::ok();
+}
+
+Result<TrackerUpdate> Tracker::estimate(const cv::Mat& frame) {
+  if (Status s = learn(); !s) return Result<TrackerUpdate>::error(s.message());
   if (!initialized_) return Result<TrackerUpdate>::error(std::string{name()} + ": not initialised");
   const Result<cv::Mat> image = prepare(frame);
   if (!image) return Result<TrackerUpdate>::error(std::string{name()} + ": " + image.error());
@@ -52,6 +72,7 @@ Result<TrackerUpdate> Tracker::update(const cv::Mat& frame) {
   TrackerUpdate result;
   try {
     result = do_update(image.value());
+    learning_pending_ = splits_learning();
   } catch (const cv::Exception& e) {
     reset();
     return Result<TrackerUpdate>::error(std::string{name()} + ": update failed: " + e.what());
@@ -64,6 +85,7 @@ Result<TrackerUpdate> Tracker::update(const cv::Mat& frame) {
 void Tracker::reset() {
   if (initialized_) do_reset();
   initialized_ = false;
+  learning_pending_ = false;
   frame_size_ = {};
 }
 

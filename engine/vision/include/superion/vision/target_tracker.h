@@ -5,6 +5,12 @@
 // reaching the image border) means the track is lost: the detector searches the frame until it
 // finds the target again and re-initialises the tracker with the detected box. A periodic
 // re-detection corrects drift. Pure: no threads, no clock but the per-frame timing.
+//
+// The work a frame's result does not need comes after it: process(frame) gives the box (tracker
+// estimate + loss checks), finish_frame() then lets the tracker learn from the frame and runs a
+// due periodic re-detection on it. A caller that acts on the box first (the engine publishes the
+// velocity command) calls finish_frame() after acting; one that does not need the split just calls
+// process(), which finishes the previous frame first (same results, same total work).
 #include <opencv2/core.hpp>
 
 #include <cstdint>
@@ -73,6 +79,16 @@ struct TrackFrame {
   [[nodiscard]] bool has_target() const { return mode != TrackMode::lost; }
 };
 
+// What finish_frame() did after a frame's result.
+struct FrameFollowUp {
+  bool learned = false;        // the tracker learnt from the frame
+  bool detection_ran = false;  // a periodic re-detection ran on the frame
+  bool corrected = false;      // ... found the target and restarted the tracker at the detected box
+  int inliers = 0;
+  double processing_time_ms = 0.0;
+  std::string note;            // the re-detection's outcome; empty when none ran
+};
+
 class TargetTracker {
  public:
   explicit TargetTracker(TargetTrackerConfig config = {});  // validates: throws std::invalid_argument
@@ -91,6 +107,11 @@ class TargetTracker {
   // The next frame. Never throws; an unusable frame gives mode lost with the reason in note and
   // leaves the state as it was.
   TrackFrame process(const cv::Mat& frame);
+
+  // The rest of the last processed frame's work (see above); nothing to do gives a default value.
+  // The frame given to process() must stay unchanged until then (it is kept by reference).
+  FrameFollowUp finish_frame();
+  [[nodiscard]] bool frame_pending() const { return pending_frame_.has_value(); }
 
   // Appearance update (servoing asks for it when the image error is small): the model is rebuilt
   // from `roi` on `frame`; the tracker keeps running. Refused (old model kept) when the new ROI is
@@ -111,6 +132,11 @@ class TargetTracker {
   bool adopt_detection(const cv::Mat& frame, const DetectionResult& detection, TrackFrame& result);
   void update_confidence_mean(float confidence);
 
+  struct PendingFrame {
+    cv::Mat frame;
+    bool redetect = false;
+  };
+
   TargetTrackerConfig config_;
   std::unique_ptr<TargetModel> model_;
   Detector detector_;
@@ -118,6 +144,7 @@ class TargetTracker {
   State state_ = State::idle;
   cv::Size frame_size_;
   int frames_since_detection_ = 0;
+  std::optional<PendingFrame> pending_frame_;  // processed, not yet finished
   double confidence_mean_ = std::numeric_limits<double>::quiet_NaN();  // over verified tracked frames
 };
 

@@ -39,9 +39,19 @@ class Tracker {
   // unusable frame or box; the tracker is then uninitialised.
   Status init(const cv::Mat& frame, const cv::Rect2d& box);
 
-  // The target in the next frame. An error when not initialised, for an unusable frame, or when
-  // the frame size differs from init's (re-initialise after a size change).
+  // The target in the next frame, and the model learnt from it: estimate(frame) then learn().
+  // An error when not initialised, for an unusable frame, or when the frame size differs from
+  // init's (re-initialise after a size change).
   Result<TrackerUpdate> update(const cv::Mat& frame);
+
+  // The two halves of update(), for a caller that acts on the box before the model learns (the
+  // engine publishes the velocity command in between: the learning is off the frame's path).
+  // estimate() learns a frame still pending first, so a skipped learn() is never lost. The
+  // frame's pixels must stay unchanged until learn() or the next estimate() (the tracker keeps a
+  // reference, not a copy). A tracker that cannot split does all the work in estimate().
+  Result<TrackerUpdate> estimate(const cv::Mat& frame);
+  Status learn();
+  [[nodiscard]] bool learning_pending() const { return learning_pending_; }
 
   void reset();
   [[nodiscard]] bool initialized() const { return initialized_; }
@@ -52,12 +62,17 @@ class Tracker {
   [[nodiscard]] virtual Input input() const = 0;
   // May throw cv::Exception; the base class turns it into an error.
   virtual void do_init(const cv::Mat& frame, const cv::Rect2d& box) = 0;
+  // The estimate for the frame. A tracker that splits its learning off keeps what do_learn needs
+  // (the prepared frame, a reference) and returns true from splits_learning().
   virtual TrackerUpdate do_update(const cv::Mat& frame) = 0;
+  [[nodiscard]] virtual bool splits_learning() const { return false; }
+  virtual void do_learn() {}
   virtual void do_reset() = 0;
 
  private:
   Result<cv::Mat> prepare(const cv::Mat& frame) const;
   bool initialized_ = false;
+  bool learning_pending_ = false;
   cv::Size frame_size_;
 };
 
