@@ -6,6 +6,10 @@ engine:
   name: superion-engine-vehicle
   roles: [auv, hrov]
   heartbeat_rate_hz: 1
+  # On the vehicle's computer (docs/engine.md, "Latency"): SCHED_FIFO threads and resident memory.
+  # Both need privileges (CAP_SYS_NICE, CAP_IPC_LOCK); without them the engine logs it and runs on.
+  realtime_priority: 20
+  lock_memory: true
 auv:
   camera: {source: video, uri: "0", retry_s: 1.0, publish: true, topic: rt/superion/auv/camera/image}
   vehicle_interface:

@@ -80,6 +80,7 @@ int main(int argc, char** argv) {
   int redetect_interval = 150;  // DAT's default: a periodic re-detection every 150 frames
   double duration_s = 30, camera_rate = 10;
   int realtime_priority = 0;
+  bool lock_memory = false;
   app.add_option("-d,--domain", domain, "DDS domain id")->capture_default_str()->check(CLI::Range(0, 232));
   app.add_option("--tracker", tracker, "DAT tracker (a name of vision::tracker_names())")->capture_default_str();
   app.add_option("--redetect-interval", redetect_interval,
@@ -90,6 +91,7 @@ int main(int argc, char** argv) {
   app.add_option("--camera-rate", camera_rate, "simulated camera frames per second")->capture_default_str()->check(CLI::Range(1.0, 60.0));
   app.add_option("--realtime-priority", realtime_priority, "the engine's engine.realtime_priority (SCHED_FIFO; 0: off)")
       ->capture_default_str()->check(CLI::Range(0, 99));
+  app.add_flag("--lock-memory", lock_memory, "the engine's engine.lock_memory (mlockall, malloc keeping freed memory)");
   app.add_option("--engine", engine_bin, "superion-engine to measure (default: next to this program)");
   app.add_option("--sim", sim_bin, "superion-sim (default: next to this program)");
   CLI11_PARSE(app, argc, argv);
@@ -102,12 +104,13 @@ int main(int argc, char** argv) {
     // The simulation configuration (config/sim.yaml) with the AUV role only and the tracker asked for.
     const auto config = work / "engine.yaml";
     std::ofstream(config) << fmt::format(
-        "engine: {{name: bench-engine, roles: [auv]{}}}\n"
+        "engine: {{name: bench-engine, roles: [auv]{}{}}}\n"
         "auv:\n  camera: {{source: dds, topic: rt/superion/auv/camera/image}}\n"
         "  preview: {{rate_hz: 5, width_px: 320, jpeg_quality: 70}}\n"
         "  dat: {{tracker: {}, phog_loss_threshold: 0.8, working_scale: 1.0, redetect_interval_frames: {}}}\n"
         "  ibvs: {{desired: {{size: fraction_of_width, width_fraction: 0.2}}}}\n",
-        realtime_priority > 0 ? fmt::format(", realtime_priority: {}", realtime_priority) : std::string{}, tracker,
+        realtime_priority > 0 ? fmt::format(", realtime_priority: {}", realtime_priority) : std::string{},
+        lock_memory ? ", lock_memory: true" : "", tracker,
         redetect_interval);
     Child sim({sim_bin, "-d", std::to_string(domain), "--no-hrov", "--camera-rate", fmt::format("{}", camera_rate)},
               (work / "sim.log").string());
@@ -196,10 +199,10 @@ int main(int argc, char** argv) {
       }
     }
     std::cout << fmt::format(
-                     R"({{"tracker": "{}", "redetect_interval_frames": {}, "realtime_priority": {}, "camera_rate_hz": {}, "image": "640x480", "frames": {}, "tracked_frames": {}, )"
+                     R"({{"tracker": "{}", "redetect_interval_frames": {}, "realtime_priority": {}, "lock_memory": {}, "camera_rate_hz": {}, "image": "640x480", "frames": {}, "tracked_frames": {}, )"
                      R"("tracked_frames_with_command": {}, "frame_to_command_ms": {}, "frame_to_command_received_ms": {}, "dat_processing_ms": {}, )"
                      R"("outside_dat_ms": {}, "repeat_steps": {}}})",
-                     tracker, redetect_interval, realtime_priority, camera_rate, frames, tracked, latency_ms.size(), json(stats_of(latency_ms)),
+                     tracker, redetect_interval, realtime_priority, lock_memory, camera_rate, frames, tracked, latency_ms.size(), json(stats_of(latency_ms)),
                      json(stats_of(received_ms)), json(stats_of(dat)), json(stats_of(outside_dat)), ticks)
               << std::endl;
     std::filesystem::remove_all(work);

@@ -53,6 +53,12 @@ TEST(EngineConfig, OutOfRangeValuesNameTheKey) {
   EXPECT_THAT(error_of("auv: [1, 2\n"), HasSubstr("not valid YAML"));
 }
 
+TEST(EngineConfig, LockMemoryIsOffByDefaultAndABoolean) {
+  EXPECT_FALSE(parse_engine_config("auv: {}\n", "t", SUPERION_SOURCE_DIR).lock_memory);
+  EXPECT_TRUE(parse_engine_config("engine: {lock_memory: true}\nauv: {}\n", "t", SUPERION_SOURCE_DIR).lock_memory);
+  EXPECT_THAT(error_of("engine: {lock_memory: sometimes}\nauv: {}\n"), HasSubstr("engine.lock_memory"));
+}
+
 TEST(EngineConfig, TheVehicleExampleLoadsAndItsCalibrationReads) {
   const EngineConfig c = load_engine_config(std::string{SUPERION_SOURCE_DIR} + "/config/vehicle-example.yaml");
   EXPECT_EQ(c.auv_config.camera.source, "video");

@@ -4,10 +4,13 @@
 #include <spdlog/spdlog.h>
 
 #include <pthread.h>
+#include <malloc.h>
 #include <sched.h>
+#include <sys/mman.h>
 
 #include <atomic>
 #include <csignal>
+#include <cerrno>
 #include <cstring>
 #include <iostream>
 
@@ -40,6 +43,17 @@ int main(int argc, char** argv) {
       config.hrov = role == "hrov" || role == "both";
     }
     if (domain < 0) domain = superion::transport::default_domain_id();
+    if (config.lock_memory) {
+      // Before any thread and any large allocation: malloc keeps what is freed (no trimming, no
+      // blocks mapped and unmapped on their own), and every page stays resident.
+      mallopt(M_TRIM_THRESHOLD, 1 << 30);
+      mallopt(M_MMAP_MAX, 0);
+      if (mlockall(MCL_CURRENT | MCL_FUTURE) != 0) {
+        spdlog::warn("engine.lock_memory: mlockall refused ({}); memory is not locked", std::strerror(errno));
+      } else {
+        spdlog::info("memory locked (mlockall), malloc without trimming");
+      }
+    }
     if (config.realtime_priority > 0) {
       // Before any thread exists: every thread (DDS's, the pipelines') inherits the policy.
       sched_param sp{};

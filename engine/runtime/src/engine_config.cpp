@@ -276,11 +276,12 @@ EngineConfig parse_engine_config(const std::string& yaml_text, const std::string
   EngineConfig c;
   if (const YAML::Node e = root["engine"]) {
     check_keys(e, source, "engine",
-               {"name", "roles", "heartbeat_rate_hz", "realtime_priority", "operator_timeout_s", "max_commands_per_s"});
+               {"name", "roles", "heartbeat_rate_hz", "realtime_priority", "lock_memory", "operator_timeout_s", "max_commands_per_s"});
     c.operator_timeout_s = get<double>(e, "operator_timeout_s", c.operator_timeout_s, source, "engine");
     c.max_commands_per_s = get<double>(e, "max_commands_per_s", c.max_commands_per_s, source, "engine");
     c.realtime_priority = get<int>(e, "realtime_priority", c.realtime_priority, source, "engine");
     if (c.realtime_priority < 0 || c.realtime_priority > 99) fail(source, "engine.realtime_priority", "must be in [0, 99] (0: off)");
+    c.lock_memory = get<bool>(e, "lock_memory", c.lock_memory, source, "engine");
     c.name = get<std::string>(e, "name", c.name, source, "engine");
     c.heartbeat_rate_hz = get<double>(e, "heartbeat_rate_hz", c.heartbeat_rate_hz, source, "engine");
     if (e["roles"]) {
