@@ -1,6 +1,8 @@
 // The vision evaluators of superion-eval:
 //   track       OTB-style tracking scores (success AUC, precision at 20 px, fps) of DAT and of the
 //               plain trackers, several in one run so that speed ratios come from the same run;
+//               --tre / --sre add the OTB robustness runs, --degrade a degraded copy of the sequence;
+//   plot-success the OTB success plot (PNG) of track --json output, one panel per sequence;
 //   homography  detection on an Oxford affine set (img1 is the model), corner error and time, with
 //               the plain full-resolution OpenCV pipeline (SIFT + FlannBasedMatcher + RANSAC)
 //               measured in the same run as the speed baseline.
@@ -29,6 +31,9 @@
 #include <vector>
 
 #include "eval_commands.h"
+#include "json_value.h"
+#include "success_plot.h"
+#include "track_protocols.h"
 #include "superion/vision/baseline_detector.h"
 #include "superion/vision/detector.h"
 #include "superion/vision/otb_groundtruth.h"
@@ -149,6 +154,9 @@ struct TrackArgs {
   int threads = 1;
   bool keep_freed_memory = false;
   bool json = false;
+  bool tre = false;
+  bool sre = false;
+  std::string degrade;
 };
 
 // What the evaluation drives: the first frame and the operator's ROI, then one frame at a time.
@@ -180,11 +188,11 @@ class PlainTracker final : public Method {
 
 class Dat final : public Method {
  public:
-  explicit Dat(vision::TargetTrackerConfig config) : dat_(std::move(config)) {}
+  Dat(vision::TargetTrackerConfig config, bool verbose) : dat_(std::move(config)), verbose_(verbose) {}
   superion::Status start(const cv::Mat& frame, const cv::Rect2d& roi) override {
     const superion::Result<vision::TrackFrame> first = dat_.start(frame, roi);
     if (!first) return first.status();
-    if (!first.value().note.empty()) std::cerr << "dat: " << first.value().note << "\n";
+    if (verbose_ && !first.value().note.empty()) std::cerr << "dat: " << first.value().note << "\n";
     return superion::Status::ok();
   }
   std::optional<cv::Rect2d> step(const cv::Mat& frame) override {
@@ -199,16 +207,18 @@ class Dat final : public Method {
 
  private:
   vision::TargetTracker dat_;
+  bool verbose_ = true;
 };
 
 // "dat" is DAT with its default tracker (our KCF), "dat-<tracker>" DAT with that tracker (dat-kcf,
 // dat-struck, dat-opencv-kcf, dat-opencv-csrt), and a plain tracker name is that tracker alone.
-std::unique_ptr<Method> make_method(const std::string& name) {
+// verbose: DAT prints its start-up note (the robustness runs repeat the plain run's start quietly).
+std::unique_ptr<Method> make_method(const std::string& name, bool verbose = true) {
   if (name == "dat" || name.rfind("dat-", 0) == 0) {
     vision::TargetTrackerConfig config;
     if (name != "dat") config.tracker = name.substr(4);
     if (!vision::is_tracker_name(config.tracker)) return nullptr;
-    return std::make_unique<Dat>(config);
+    return std::make_unique<Dat>(config, verbose);
   }
   superion::Result<std::unique_ptr<vision::Tracker>> tracker = vision::make_tracker(name);
   if (!tracker) return nullptr;
@@ -241,7 +251,15 @@ struct Sequence {
   std::vector<std::optional<cv::Rect2d>> truth;  // 0-based boxes, nullopt = absent
   std::size_t first = 0;                         // first frame with a box: the operator's ROI
   std::size_t frames = 0;
+  Degradation degrade;  // applied to every decoded frame; truth is already in its coordinates
 };
+
+// Frame i as the trackers see it: decoded, then degraded.
+cv::Mat load_frame(const Sequence& seq, std::size_t i) {
+  cv::Mat frame = cv::imread(seq.images[i].string(), cv::IMREAD_UNCHANGED);
+  if (frame.empty()) fail("cannot decode " + seq.images[i].string());
+  return seq.degrade.empty() ? frame : seq.degrade.apply(frame, i);
+}
 
 Sequence load_sequence(const TrackArgs& args) {
   Sequence seq;
@@ -258,6 +276,15 @@ Sequence load_sequence(const TrackArgs& args) {
   auto truth = vision::parse_otb_groundtruth(text.str());
   if (!truth) fail(gt_path.string() + ": " + truth.error());
   seq.truth = std::move(truth).value();
+  Result<Degradation> degrade = Degradation::parse(args.degrade);
+  if (!degrade) fail("--degrade: " + degrade.error());
+  seq.degrade = std::move(degrade).value();
+  if (!seq.degrade.empty()) {
+    // The ground truth in the degraded frames' coordinates (OTB frames all have one size).
+    const cv::Mat first_image = cv::imread(seq.images.front().string(), cv::IMREAD_UNCHANGED);
+    if (first_image.empty()) fail("cannot decode " + seq.images.front().string());
+    for (std::optional<cv::Rect2d>& box : seq.truth) box = seq.degrade.box(box, first_image.size());
+  }
   const std::size_t available = std::min(seq.images.size(), seq.truth.size());
   if (seq.images.size() != seq.truth.size()) {
     std::cerr << "superion-eval: " << seq.images.size() << " images and " << seq.truth.size()
@@ -272,6 +299,7 @@ Sequence load_sequence(const TrackArgs& args) {
 
 struct TrackRun {
   std::string tracker;
+  std::size_t start_frame = 0;  // image index of the first (initialisation) frame
   std::size_t frames = 0;
   std::size_t scored_frames = 0;
   double success_auc = 0.0;
@@ -281,10 +309,14 @@ struct TrackRun {
   double time_ms = 0.0;
   int detections = 0;
   int lost_frames = 0;
+  std::vector<double> success_curve;    // thresholds 0, 0.05, ..., 1; its mean is success_auc
+  std::vector<double> precision_curve;  // 0, 1, ..., 50 px; element 20 is precision_20px
 };
 
-TrackRun run_tracker(const Sequence& seq, const std::string& name) {
-  std::unique_ptr<Method> method = make_method(name);
+// One run: the tracker starts on frame `start` with `init` and runs to the end of the scored frames.
+TrackRun run_tracker(const Sequence& seq, const std::string& name, std::size_t start, const cv::Rect2d& init,
+                     bool verbose = false) {
+  std::unique_ptr<Method> method = make_method(name, verbose);
   if (!method) {
     std::string known;
     for (const std::string& n : method_names()) known += (known.empty() ? "" : ", ") + n;
@@ -292,39 +324,127 @@ TrackRun run_tracker(const Sequence& seq, const std::string& name) {
   }
   TrackRun run;
   run.tracker = name;
+  run.start_frame = start;
+  const std::size_t end = seq.first + seq.frames;
   std::vector<double> ious, errors;
   double time_ms = 0.0, cpu_ms = 0.0;
-  for (std::size_t k = 0; k < seq.frames; ++k) {
-    const std::size_t i = seq.first + k;
-    const cv::Mat frame = cv::imread(seq.images[i].string(), cv::IMREAD_UNCHANGED);  // decoded before timing
+  for (std::size_t i = start; i < end; ++i) {
+    const cv::Mat frame = load_frame(seq, i);  // decoded (and degraded) before timing
     std::optional<cv::Rect2d> box;
     const double cpu_start = thread_cpu_ms();
-    const Clock::time_point start = Clock::now();
-    if (k == 0) {
-      if (superion::Status s = method->start(frame, *seq.truth[i]); !s) fail(name + ": start: " + s.message());
-      box = *seq.truth[i];
+    const Clock::time_point start_time = Clock::now();
+    if (i == start) {
+      if (superion::Status s = method->start(frame, init); !s) {
+        fail(name + ": start at frame " + std::to_string(i) + ": " + s.message());
+      }
+      box = init;
     } else {
       box = method->step(frame);
     }
-    time_ms += ms_since(start);
+    time_ms += ms_since(start_time);
     cpu_ms += thread_cpu_ms() - cpu_start;
     if (!seq.truth[i]) continue;  // target absent: not scored
     ious.push_back(box ? vision::iou(*box, *seq.truth[i]) : 0.0);
     errors.push_back(box ? vision::center_error_px(*box, *seq.truth[i]) : std::numeric_limits<double>::infinity());
   }
-  run.frames = seq.frames;
+  run.frames = end - start;
   run.scored_frames = ious.size();
   run.success_auc = vision::success_auc(ious);
   run.precision_20px = vision::precision_at(errors, 20.0);
+  run.success_curve = vision::success_curve(ious);
+  run.precision_curve = vision::precision_curve(errors);
   run.time_ms = time_ms;
-  run.fps = time_ms > 0.0 ? 1000.0 * double(seq.frames) / time_ms : 0.0;
-  run.cpu_fps = cpu_ms > 0.0 ? 1000.0 * double(seq.frames) / cpu_ms : 0.0;
+  run.fps = time_ms > 0.0 ? 1000.0 * double(run.frames) / time_ms : 0.0;
+  run.cpu_fps = cpu_ms > 0.0 ? 1000.0 * double(run.frames) / cpu_ms : 0.0;
   run.detections = method->detections;
   run.lost_frames = method->lost_frames;
   return run;
 }
 
-JsonObject run_json(const Sequence& seq, const TrackRun& run) {
+// The plain (OPE) run: from the first frame with a box, initialised with it.
+TrackRun run_tracker(const Sequence& seq, const std::string& name) {
+  return run_tracker(seq, name, seq.first, *seq.truth[seq.first], true);
+}
+
+// TRE or SRE of one tracker: its runs, their mean AUC and mean success curve.
+struct Robustness {
+  std::vector<TrackRun> runs;
+  std::vector<SrePerturbation> perturbations;  // SRE: one per run
+  double mean_auc = 0.0;
+  double frame_weighted_auc = 0.0;  // OTB's pooled score: the runs' frames scored together
+  std::vector<double> success_curve;
+};
+
+void summarise(Robustness& r) {
+  r.success_curve.assign(vision::kSuccessThresholds, 0.0);
+  double weighted = 0.0, weight = 0.0;
+  for (const TrackRun& run : r.runs) {
+    r.mean_auc += run.success_auc / double(r.runs.size());
+    for (std::size_t t = 0; t < r.success_curve.size(); ++t) r.success_curve[t] += run.success_curve[t] / double(r.runs.size());
+    weighted += run.success_auc * double(run.scored_frames);
+    weight += double(run.scored_frames);
+  }
+  r.frame_weighted_auc = weight > 0.0 ? weighted / weight : 0.0;
+}
+
+Robustness run_tre(const Sequence& seq, const std::string& name) {
+  Robustness r;
+  for (std::size_t start : tre_start_frames(seq.truth, seq.first, seq.frames)) {
+    r.runs.push_back(run_tracker(seq, name, start, *seq.truth[start]));
+  }
+  summarise(r);
+  return r;
+}
+
+Robustness run_sre(const Sequence& seq, const std::string& name) {
+  Robustness r;
+  r.perturbations = sre_perturbations();
+  for (const SrePerturbation& p : r.perturbations) {
+    r.runs.push_back(run_tracker(seq, name, seq.first, perturb(*seq.truth[seq.first], p)));
+  }
+  summarise(r);
+  return r;
+}
+
+std::string curve_json(const std::vector<double>& curve) {
+  std::vector<std::string> items;
+  for (double v : curve) items.push_back(json_number(v));
+  return json_array(items);
+}
+
+struct TrackerResult {
+  TrackRun run;
+  std::optional<Robustness> tre, sre;
+};
+
+std::string robustness_json(const Robustness& r, bool sre) {
+  std::vector<std::string> runs;
+  for (std::size_t i = 0; i < r.runs.size(); ++i) {
+    const TrackRun& run = r.runs[i];
+    JsonObject o;
+    if (sre) {
+      o.num("dx", r.perturbations[i].dx, 2).num("dy", r.perturbations[i].dy, 2).num("scale", r.perturbations[i].scale, 2);
+    } else {
+      o.integer("start_frame", static_cast<long long>(run.start_frame));
+    }
+    o.integer("frames", static_cast<long long>(run.frames))
+        .integer("scored_frames", static_cast<long long>(run.scored_frames))
+        .num("success_auc", run.success_auc)
+        .num("precision_20px", run.precision_20px)
+        .integer("lost_frames", run.lost_frames);
+    runs.push_back(o.text());
+  }
+  return JsonObject{}
+      .num("mean_auc", r.mean_auc)
+      .num("frame_weighted_auc", r.frame_weighted_auc)
+      .integer("run_count", static_cast<long long>(r.runs.size()))
+      .add("success_curve", curve_json(r.success_curve))
+      .add("runs", json_array(runs))
+      .text();
+}
+
+JsonObject run_json(const Sequence& seq, const TrackerResult& result) {
+  const TrackRun& run = result.run;
   JsonObject o;
   o.str("sequence", seq.name)
       .str("tracker", run.tracker)
@@ -335,8 +455,26 @@ JsonObject run_json(const Sequence& seq, const TrackRun& run) {
       .num("fps", run.fps, 1)
       .num("cpu_fps", run.cpu_fps, 1)
       .integer("detections", run.detections)
-      .integer("lost_frames", run.lost_frames);
+      .integer("lost_frames", run.lost_frames)
+      .add("success_curve", curve_json(run.success_curve))
+      .add("precision_curve", curve_json(run.precision_curve));
+  if (!seq.degrade.empty()) o.str("degrade", seq.degrade.spec());
+  if (result.tre) o.add("tre", robustness_json(*result.tre, false));
+  if (result.sre) o.add("sre", robustness_json(*result.sre, true));
   return o;
+}
+
+void print_robustness(const std::string& title, const std::vector<TrackerResult>& results, bool sre) {
+  std::cout << title << "\n"
+            << std::left << std::setw(18) << "tracker" << std::right << std::setw(10) << "mean_auc" << std::setw(10)
+            << "weighted" << "  per-run success_auc\n";
+  for (const TrackerResult& r : results) {
+    const Robustness& rob = sre ? *r.sre : *r.tre;
+    std::cout << std::left << std::setw(18) << r.run.tracker << std::right << std::fixed << std::setprecision(3)
+              << std::setw(10) << rob.mean_auc << std::setw(10) << rob.frame_weighted_auc << " ";
+    for (const TrackRun& run : rob.runs) std::cout << " " << run.success_auc;
+    std::cout << "\n";
+  }
 }
 
 void run_track(const TrackArgs& args) {
@@ -345,8 +483,17 @@ void run_track(const TrackArgs& args) {
   const Sequence seq = load_sequence(args);
   const std::vector<std::string> names = split_names(args.trackers);
   if (names.empty()) fail("no tracker given");
+  std::vector<TrackerResult> results;
   std::vector<TrackRun> runs;
-  for (const std::string& name : names) runs.push_back(run_tracker(seq, name));
+  for (const std::string& name : names) {
+    results.push_back(TrackerResult{run_tracker(seq, name), std::nullopt, std::nullopt});
+    runs.push_back(results.back().run);
+  }
+  // The robustness runs after every plain run, so that the plain runs' timings are alike.
+  for (TrackerResult& r : results) {
+    if (args.tre) r.tre = run_tre(seq, r.run.tracker);
+    if (args.sre) r.sre = run_sre(seq, r.run.tracker);
+  }
 
   const TrackRun* baseline = nullptr;
   for (const TrackRun& r : runs) {
@@ -354,11 +501,12 @@ void run_track(const TrackArgs& args) {
   }
   if (args.json) {
     if (runs.size() == 1) {
-      std::cout << run_json(seq, runs.front()).text() << "\n";
+      std::cout << run_json(seq, results.front()).text() << "\n";
     } else {
       std::vector<std::string> items, versus;
-      for (const TrackRun& r : runs) {
-        items.push_back(run_json(seq, r).text());
+      for (std::size_t k = 0; k < runs.size(); ++k) {
+        const TrackRun& r = runs[k];
+        items.push_back(run_json(seq, results[k]).text());
         if (baseline != nullptr && &r != baseline) {
           versus.push_back(JsonObject{}
                                .str("tracker", r.tracker)
@@ -369,12 +517,16 @@ void run_track(const TrackArgs& args) {
         }
       }
       JsonObject o;
-      o.str("sequence", seq.name).integer("frames", static_cast<long long>(seq.frames)).add("runs", json_array(items));
+      o.str("sequence", seq.name).integer("frames", static_cast<long long>(seq.frames));
+      if (!seq.degrade.empty()) o.str("degrade", seq.degrade.spec());
+      o.add("runs", json_array(items));
       if (baseline != nullptr) o.str("baseline", baseline->tracker).add("versus_baseline", json_array(versus));
       std::cout << o.text() << "\n";
     }
   } else {
-    std::cout << "sequence " << seq.name << ", " << seq.frames << " frames\n";
+    std::cout << "sequence " << seq.name << ", " << seq.frames << " frames";
+    if (!seq.degrade.empty()) std::cout << ", degraded: " << seq.degrade.spec();
+    std::cout << "\n";
     std::cout << std::left << std::setw(18) << "tracker" << std::right << std::setw(12) << "success_auc"
               << std::setw(12) << "prec@20px" << std::setw(10) << "fps" << std::setw(10) << "cpu_fps"
               << std::setw(12) << "detections"
@@ -384,7 +536,59 @@ void run_track(const TrackArgs& args) {
                 << std::setw(12) << r.success_auc << std::setw(12) << r.precision_20px << std::setprecision(1)
                 << std::setw(10) << r.fps << std::setw(10) << r.cpu_fps << std::setw(12) << r.detections << std::setw(8) << r.lost_frames << "\n";
     }
+    if (args.tre) {
+      std::string starts;
+      for (const TrackRun& run : results.front().tre->runs) starts += (starts.empty() ? "" : ", ") + std::to_string(run.start_frame);
+      print_robustness("TRE (" + std::to_string(results.front().tre->runs.size()) + " runs from frames " + starts +
+                           " to the end; mean success AUC over the runs, and frame-weighted)",
+                       results, false);
+    }
+    if (args.sre) {
+      print_robustness("SRE (" + std::to_string(results.front().sre->runs.size()) +
+                           " runs: first box shifted by -/+10 % in x and y, scaled by 0.9 / 1.1; runs in the order"
+                           " (dx, dy, scale) = (-,-,0.9) (-,-,1.1) (-,+,0.9) ... (+,+,1.1))",
+                       results, true);
+    }
   }
+  throw CLI::RuntimeError(0);
+}
+
+// ---- plot-success -------------------------------------------------------------------------------
+
+struct PlotArgs {
+  std::vector<std::string> inputs;
+  std::string output;
+  std::string protocol = "ope";
+  PlotLayout layout;
+};
+
+void run_plot_success(const PlotArgs& args) {
+  std::vector<PlotPanel> panels;
+  for (const std::string& input : args.inputs) {
+    std::ifstream in(input, std::ios::binary);
+    if (!in) fail("cannot read " + input);
+    std::stringstream text;
+    text << in.rdbuf();
+    const superion::Result<json::Value> document = json::parse(text.str());
+    if (!document) fail(input + ": not valid JSON: " + document.error());
+    if (superion::Status s = add_plot_runs(document.value(), args.protocol, panels); !s) {
+      fail(input + ": not superion-eval track --json output: " + s.message());
+    }
+  }
+  PlotLayout layout = args.layout;
+  layout.protocol = args.protocol;
+  const cv::Mat image = draw_success_plot(panels, layout);
+  bool written = false;
+  try {
+    written = cv::imwrite(args.output, image);
+  } catch (const cv::Exception& e) {
+    fail("cannot write " + args.output + ": " + e.what());
+  }
+  if (!written) fail("cannot write " + args.output + " (an image extension such as .png, and a writable folder)");
+  std::size_t curves = 0;
+  for (const PlotPanel& p : panels) curves += p.curves.size();
+  std::cout << "wrote " << args.output << " (" << image.cols << "x" << image.rows << ", " << panels.size()
+            << " panel(s), " << curves << " curve(s))\n";
   throw CLI::RuntimeError(0);
 }
 
@@ -611,6 +815,12 @@ void add_vision_commands(CLI::App& app) {
   track->add_option("--tracker", track_args->trackers,
                     "tracker(s), repeat or comma-separate: dat (DAT with our KCF), dat-<tracker>, kcf, struck, opencv-kcf, opencv-csrt")
       ->required();
+  track->add_flag("--tre", track_args->tre,
+                  "also OTB temporal robustness: runs from 0, 10 %, ..., 70 % of the sequence to its end (mean AUC)");
+  track->add_flag("--sre", track_args->sre,
+                  "also OTB spatial robustness: first box shifted -/+10 % in x and y, scaled 0.9 / 1.1 (8 runs, mean AUC)");
+  track->add_option("--degrade", track_args->degrade,
+                    "track a degraded copy made in memory: noise, blur, dark, jpeg, half (comma-separate to chain)");
   track->add_option("--baseline", track_args->baseline, "tracker the others are compared with (several trackers)");
   track->add_option("--max-frames", track_args->max_frames, "score at most N frames (0 = all)")->check(CLI::NonNegativeNumber);
   track->add_option("--threads", track_args->threads, "OpenCV threads (1 = one core)")->check(CLI::PositiveNumber);
@@ -618,6 +828,19 @@ void add_vision_commands(CLI::App& app) {
                   "keep freed memory in the process (glibc mallopt), as a tuned real-time process would");
   track->add_flag("--json", track_args->json, "print one JSON object");
   track->callback([track_args] { run_track(*track_args); });
+
+  auto plot_args = std::make_shared<PlotArgs>();
+  CLI::App* plot = app.add_subcommand("plot-success", "OTB success plot (PNG) of track --json output: a panel per sequence");
+  plot->add_option("--input", plot_args->inputs, "track --json output file(s); runs of one sequence share a panel")
+      ->required()
+      ->expected(1, -1);
+  plot->add_option("--output", plot_args->output, "image to write (.png)")->required();
+  plot->add_option("--protocol", plot_args->protocol, "ope (plain runs), tre or sre (needs track --tre / --sre)")
+      ->check(CLI::IsMember({"ope", "tre", "sre"}));
+  plot->add_option("--columns", plot_args->layout.columns, "panels per row")->check(CLI::PositiveNumber);
+  plot->add_option("--panel-width", plot_args->layout.panel_width, "pixels")->check(CLI::Range(400, 4000));
+  plot->add_option("--panel-height", plot_args->layout.panel_height, "pixels")->check(CLI::Range(240, 4000));
+  plot->callback([plot_args] { run_plot_success(*plot_args); });
 
   auto homography_args = std::make_shared<HomographyArgs>();
   CLI::App* homography =

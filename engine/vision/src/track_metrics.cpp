@@ -1,5 +1,6 @@
 #include "superion/vision/track_metrics.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace superion::vision {
@@ -35,6 +36,24 @@ double precision_at(const std::vector<double>& center_errors_px, double threshol
   int within = 0;
   for (double e : center_errors_px) within += e <= threshold_px ? 1 : 0;
   return double(within) / double(center_errors_px.size());
+}
+
+std::vector<double> success_curve(const std::vector<double>& ious) {
+  std::vector<double> curve(kSuccessThresholds, 0.0);
+  if (ious.empty()) return curve;
+  for (int t = 0; t < kSuccessThresholds; ++t) {
+    const double threshold = t / double(kSuccessThresholds - 1);
+    int above = 0;
+    for (double v : ious) above += v > threshold ? 1 : 0;
+    curve[std::size_t(t)] = double(above) / double(ious.size());
+  }
+  return curve;
+}
+
+std::vector<double> precision_curve(const std::vector<double>& center_errors_px, int max_px) {
+  std::vector<double> curve(std::size_t(std::max(max_px, 0) + 1), 0.0);
+  for (std::size_t d = 0; d < curve.size(); ++d) curve[d] = precision_at(center_errors_px, double(d));
+  return curve;
 }
 
 }  // namespace superion::vision

@@ -21,4 +21,14 @@ double success_auc(const std::vector<double>& ious);
 // infinite error). 0 for no frames.
 double precision_at(const std::vector<double>& center_errors_px, double threshold_px);
 
+// The OTB success curve: for each overlap threshold 0, 0.05, ..., 1 (kSuccessThresholds values)
+// the fraction of frames with IoU above it. success_auc() is its mean. All zero for no frames.
+inline constexpr int kSuccessThresholds = 21;
+std::vector<double> success_curve(const std::vector<double>& ious);
+
+// The OTB precision curve: for each centre-error threshold 0, 1, ..., max_px pixels the fraction of
+// frames within it (element d is precision_at(errors, d)). All zero for no frames.
+inline constexpr int kPrecisionMaxPx = 50;
+std::vector<double> precision_curve(const std::vector<double>& center_errors_px, int max_px = kPrecisionMaxPx);
+
 }  // namespace superion::vision

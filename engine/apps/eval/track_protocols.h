@@ -1,0 +1,63 @@
+#pragma once
+// The OTB robustness protocols of `superion-eval track` (Wu, Lim, Yang, CVPR 2013) and the degraded
+// copies of a sequence made in memory:
+//   TRE  temporal robustness: runs starting at 0, 10 %, ..., 70 % of the scored frames, each to the
+//        end, initialised from the ground truth at its start frame;
+//   SRE  spatial robustness: the first box shifted by +-10 % of its width and height and scaled by
+//        0.9 or 1.1 about its centre (every combination: 8 runs);
+//   degrade  noise, blur, dark, jpeg, half (see degrade_names()), applied to every frame after
+//        decoding; "half" also scales the ground truth.
+#include <opencv2/core.hpp>
+
+#include <cstddef>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "superion/common/result.h"
+
+namespace superion::eval {
+
+using Truth = std::vector<std::optional<cv::Rect2d>>;
+
+// Start frames of the TRE runs over frames [first, first + frames): for k = 0 .. runs-1 the frame
+// first + floor(k * frames / 10), moved on to the next frame with a ground-truth box when that one
+// has none. Runs whose start would fall at or beyond the end are left out, and so are duplicates.
+// The first start is `first` itself (when it has a box), i.e. TRE's first run is the plain run.
+std::vector<std::size_t> tre_start_frames(const Truth& truth, std::size_t first, std::size_t frames, int runs = 8);
+
+struct SrePerturbation {
+  double dx = 0.0;     // shift, fraction of the box width (+ = right)
+  double dy = 0.0;     // shift, fraction of the box height (+ = down)
+  double scale = 1.0;  // width and height factor, about the shifted centre
+};
+
+// The 8 SRE runs: dx, dy in {-0.1, +0.1}, scale in {0.9, 1.1}.
+std::vector<SrePerturbation> sre_perturbations();
+cv::Rect2d perturb(const cv::Rect2d& box, const SrePerturbation& p);
+
+// A chain of degradations ("noise", "half,noise", ...), applied left to right.
+class Degradation {
+ public:
+  // An error naming the known kinds for an unknown one. An empty spec is "none".
+  static Result<Degradation> parse(std::string_view spec);
+
+  [[nodiscard]] bool empty() const { return kinds_.empty(); }
+  [[nodiscard]] std::string spec() const;  // "noise,half"; "" when empty
+  // The degraded copy of frame `index` (the noise is seeded by the index, so every run over a
+  // sequence sees the same noise).
+  [[nodiscard]] cv::Mat apply(const cv::Mat& frame, std::size_t index) const;
+  // The ground truth of a frame of `original` size in the degraded frame's coordinates.
+  [[nodiscard]] std::optional<cv::Rect2d> box(const std::optional<cv::Rect2d>& box, const cv::Size& original) const;
+  [[nodiscard]] cv::Size size(const cv::Size& original) const;
+
+ private:
+  std::vector<std::string> kinds_;
+};
+
+// noise (gaussian, sigma 10 grey levels), blur (gaussian 5x5), dark (x0.5 brightness), jpeg
+// (re-encoded at quality 20), half (half resolution, ground truth scaled).
+std::vector<std::string> degrade_names();
+
+}  // namespace superion::eval

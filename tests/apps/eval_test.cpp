@@ -1,0 +1,485 @@
+// superion-eval's tracking evaluation: the JSON reader, the OTB robustness protocols and degraded
+// copies, the success plot, and `track` / `plot-success` end to end on a small generated OTB-style
+// sequence (a textured patch moving over a textured background, one frame without ground truth).
+// The real-data test runs on ../shared/data/vision/otb_crossing and skips when it is absent.
+#include <gtest/gtest.h>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+#include <sys/wait.h>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include "data_dir.h"
+#include "json_value.h"
+#include "success_plot.h"
+#include "track_protocols.h"
+
+namespace superion::eval {
+namespace {
+
+namespace fs = std::filesystem;
+
+// ---- JSON reader --------------------------------------------------------------------------------
+
+TEST(EvalJson, ReadsTheEvaluatorsShapes) {
+  const Result<json::Value> v = json::parse(
+      R"( {"sequence": "a \"b\"\\c\u00e9", "frames": 120, "auc": 0.7317, "neg": -1.5e-3, "ok": true, "no": false,
+           "none": null, "curve": [1.0, 0.5, 0], "runs": [{"tracker": "dat"}, {}], "empty": []} )");
+  ASSERT_TRUE(v.is_ok()) << v.error();
+  const json::Value& o = v.value();
+  ASSERT_TRUE(o.is_object());
+  EXPECT_EQ(o.find("sequence")->as_string(), "a \"b\"\\c\xc3\xa9");
+  EXPECT_DOUBLE_EQ(o.find("frames")->as_number(), 120.0);
+  EXPECT_DOUBLE_EQ(o.find("auc")->as_number(), 0.7317);
+  EXPECT_DOUBLE_EQ(o.find("neg")->as_number(), -1.5e-3);
+  EXPECT_TRUE(o.find("ok")->as_bool());
+  EXPECT_FALSE(o.find("no")->as_bool());
+  EXPECT_TRUE(o.find("none")->is_null());
+  ASSERT_EQ(o.find("curve")->items().size(), 3u);
+  EXPECT_DOUBLE_EQ(o.find("curve")->items()[1].as_number(), 0.5);
+  EXPECT_EQ(o.find("runs")->items()[0].find("tracker")->as_string(), "dat");
+  EXPECT_TRUE(o.find("runs")->items()[1].is_object());
+  EXPECT_TRUE(o.find("empty")->items().empty());
+  EXPECT_EQ(o.find("absent"), nullptr);
+  EXPECT_EQ(o.find("frames")->find("x"), nullptr);  // not an object
+}
+
+TEST(EvalJson, MalformedTextIsAnErrorNamingTheLine) {
+  for (const char* bad : {"", "{", "{\"a\": }", "{\"a\" 1}", "[1, 2", "[1 2]", "{\"a\": 1,}", "tru", "01", "1.",
+                          "\"unterminated", "{\"a\": 1} trailing", "{a: 1}", "\"bad \\q escape\"", "-"}) {
+    const Result<json::Value> v = json::parse(bad);
+    EXPECT_FALSE(v.is_ok()) << "accepted: " << bad;
+  }
+  const Result<json::Value> v = json::parse("{\n  \"a\": [1,\n  2,, 3]\n}");
+  ASSERT_FALSE(v.is_ok());
+  EXPECT_NE(v.error().find("line 3"), std::string::npos) << v.error();
+  std::string deep(200, '[');
+  EXPECT_FALSE(json::parse(deep + std::string(200, ']')).is_ok());  // nesting is bounded
+}
+
+// ---- protocols and degraded copies --------------------------------------------------------------
+
+TEST(EvalProtocols, TreStartsAtTenPercentStepsAndSkipsFramesWithoutTruth) {
+  Truth truth(120, cv::Rect2d{10, 10, 20, 20});
+  std::vector<std::size_t> starts = tre_start_frames(truth, 0, 120);
+  EXPECT_EQ(starts, (std::vector<std::size_t>{0, 12, 24, 36, 48, 60, 72, 84}));
+  truth[12] = std::nullopt;
+  truth[13] = std::nullopt;
+  truth[0] = std::nullopt;  // the plain run starts at the first frame with a box: 1
+  starts = tre_start_frames(truth, 1, 119);
+  ASSERT_EQ(starts.size(), 8u);
+  EXPECT_EQ(starts[0], 1u);
+  EXPECT_EQ(starts[1], 14u);  // 1 + 11 = 12 has no box, nor 13
+  for (std::size_t s : starts) EXPECT_TRUE(truth[s].has_value());
+  // Too short for distinct starts: fewer runs, never duplicates.
+  EXPECT_EQ(tre_start_frames(Truth(3, cv::Rect2d{0, 0, 5, 5}), 0, 3), (std::vector<std::size_t>{0, 1, 2}));
+}
+
+TEST(EvalProtocols, SreHasEightRunsShiftedAndScaledAboutTheCentre) {
+  const std::vector<SrePerturbation> runs = sre_perturbations();
+  ASSERT_EQ(runs.size(), 8u);
+  const cv::Rect2d box{100, 50, 40, 20};
+  for (const SrePerturbation& p : runs) {
+    EXPECT_DOUBLE_EQ(std::abs(p.dx), 0.1);
+    EXPECT_DOUBLE_EQ(std::abs(p.dy), 0.1);
+    EXPECT_TRUE(p.scale == 0.9 || p.scale == 1.1);
+    const cv::Rect2d b = perturb(box, p);
+    EXPECT_NEAR(b.x + b.width / 2, 120.0 + 40 * p.dx, 1e-9);
+    EXPECT_NEAR(b.y + b.height / 2, 60.0 + 20 * p.dy, 1e-9);
+    EXPECT_NEAR(b.width, 40 * p.scale, 1e-9);
+    EXPECT_NEAR(b.height, 20 * p.scale, 1e-9);
+  }
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    for (std::size_t j = 0; j < i; ++j) {
+      EXPECT_FALSE(runs[i].dx == runs[j].dx && runs[i].dy == runs[j].dy && runs[i].scale == runs[j].scale);
+    }
+  }
+}
+
+TEST(EvalDegrade, HalfResolutionKeepsTheGroundTruthOnTheTarget) {
+  cv::Mat frame(75, 101, CV_8UC3, cv::Scalar::all(0));  // odd sizes on purpose
+  const cv::Rect2d target{20, 10, 40, 30};
+  frame(cv::Rect(target)).setTo(cv::Scalar::all(255));
+  const Result<Degradation> half = Degradation::parse("half");
+  ASSERT_TRUE(half.is_ok());
+  const cv::Mat small = half.value().apply(frame, 0);
+  EXPECT_EQ(small.size(), half.value().size(frame.size()));
+  EXPECT_EQ(small.size(), (cv::Size{50, 37}));
+  const std::optional<cv::Rect2d> box = half.value().box(target, frame.size());
+  ASSERT_TRUE(box.has_value());
+  cv::Mat grey, mask;
+  cv::cvtColor(small, grey, cv::COLOR_BGR2GRAY);
+  cv::threshold(grey, mask, 127, 255, cv::THRESH_BINARY);
+  const cv::Rect bright = cv::boundingRect(mask);
+  EXPECT_NEAR(bright.x, box->x, 1.0);
+  EXPECT_NEAR(bright.y, box->y, 1.0);
+  EXPECT_NEAR(bright.width, box->width, 1.0);
+  EXPECT_NEAR(bright.height, box->height, 1.0);
+  EXPECT_FALSE(half.value().box(std::nullopt, frame.size()).has_value());  // absent stays absent
+  // Twice halved: a quarter.
+  const Result<Degradation> quarter = Degradation::parse("half,noise,half");
+  ASSERT_TRUE(quarter.is_ok());
+  EXPECT_EQ(quarter.value().apply(frame, 3).size(), quarter.value().size(frame.size()));
+  EXPECT_NEAR(quarter.value().box(target, frame.size())->width, 10.0, 0.5);
+}
+
+TEST(EvalDegrade, EveryKindKeepsTheFrameUsableAndTheTruthUnchanged) {
+  cv::Mat frame(60, 80, CV_8UC3);
+  cv::randu(frame, 60, 200);
+  const cv::Rect2d target{5, 6, 30, 20};
+  for (const std::string& kind : degrade_names()) {
+    const Result<Degradation> d = Degradation::parse(kind);
+    ASSERT_TRUE(d.is_ok()) << kind;
+    EXPECT_EQ(d.value().spec(), kind);
+    const cv::Mat out = d.value().apply(frame, 7);
+    EXPECT_EQ(out.type(), frame.type()) << kind;
+    if (kind == "half") continue;
+    EXPECT_EQ(out.size(), frame.size()) << kind;
+    EXPECT_EQ(*d.value().box(target, frame.size()), target) << kind;
+    EXPECT_GT(cv::norm(out, frame, cv::NORM_L1), 0.0) << kind;
+  }
+  const Result<Degradation> dark = Degradation::parse("dark");
+  EXPECT_NEAR(cv::mean(dark.value().apply(frame, 0))[0], cv::mean(frame)[0] / 2, 1.0);
+  const Result<Degradation> noise = Degradation::parse("noise");
+  const cv::Mat a = noise.value().apply(frame, 4), b = noise.value().apply(frame, 4), c = noise.value().apply(frame, 5);
+  EXPECT_EQ(cv::norm(a, b, cv::NORM_L1), 0.0);  // the same frame gets the same noise in every run
+  EXPECT_GT(cv::norm(a, c, cv::NORM_L1), 0.0);
+  cv::Mat diff;
+  cv::absdiff(a, frame, diff);
+  const double rms = std::sqrt(cv::mean(diff.mul(diff))[0]);
+  EXPECT_NEAR(rms, 10.0, 1.5);  // sigma 10 (nothing saturates: frame values 60..200)
+  EXPECT_FALSE(Degradation::parse("fog").is_ok());
+  EXPECT_NE(Degradation::parse("noise,fog").error().find("known: noise"), std::string::npos);
+  EXPECT_TRUE(Degradation::parse("").value().empty());
+}
+
+// ---- success plot -------------------------------------------------------------------------------
+
+TEST(EvalPlot, ReadsOneRunOrARunsObjectAndMergesBySequence) {
+  const Result<json::Value> one = json::parse(
+      R"({"sequence": "s1", "tracker": "a", "success_auc": 0.5, "success_curve": [1, 0.5, 0],
+          "tre": {"mean_auc": 0.4, "success_curve": [1, 0.2, 0]}})");
+  const Result<json::Value> many = json::parse(
+      R"({"sequence": "s1", "runs": [{"sequence": "s1", "tracker": "b", "success_auc": 0.25, "success_curve": [0.5, 0.25, 0]},
+          {"sequence": "s2", "tracker": "b", "degrade": "noise", "success_auc": 0.25, "success_curve": [0.5, 0.25, 0]}]})");
+  ASSERT_TRUE(one.is_ok() && many.is_ok());
+  std::vector<PlotPanel> panels;
+  ASSERT_TRUE(add_plot_runs(one.value(), "ope", panels).is_ok());
+  ASSERT_TRUE(add_plot_runs(many.value(), "ope", panels).is_ok());
+  ASSERT_EQ(panels.size(), 2u);
+  EXPECT_EQ(panels[0].sequence, "s1");
+  EXPECT_EQ(panels[0].curves.size(), 2u);
+  EXPECT_EQ(panels[1].sequence, "s2 (noise)");
+  std::vector<PlotPanel> tre;
+  ASSERT_TRUE(add_plot_runs(one.value(), "tre", tre).is_ok());
+  EXPECT_DOUBLE_EQ(tre[0].curves[0].auc, 0.4);
+  const Status no_sre = add_plot_runs(one.value(), "sre", tre);
+  ASSERT_FALSE(no_sre.is_ok());
+  EXPECT_NE(no_sre.message().find("--sre"), std::string::npos) << no_sre.message();
+
+  for (const char* bad : {R"({"sequence": "s", "tracker": "a", "success_auc": 0.5})",
+                          R"({"sequence": "s", "tracker": "a", "success_auc": 0.5, "success_curve": [1, "x"]})",
+                          R"({"sequence": "s", "tracker": "a", "success_auc": 0.5, "success_curve": [1, 1.5]})",
+                          R"({"tracker": "a", "success_auc": 0.5, "success_curve": [1, 0]})",
+                          R"({"runs": 3})", R"({"runs": []})", R"(42)"}) {
+    std::vector<PlotPanel> p;
+    const Result<json::Value> doc = json::parse(bad);
+    ASSERT_TRUE(doc.is_ok()) << bad;
+    EXPECT_FALSE(add_plot_runs(doc.value(), "ope", p).is_ok()) << bad;
+  }
+}
+
+TEST(EvalPlot, ImageSizeFollowsTheLayoutAndCurvesAreDrawn) {
+  PlotLayout layout;
+  EXPECT_EQ(plot_size(1, layout), (cv::Size{760, 480}));
+  EXPECT_EQ(plot_size(2, layout), (cv::Size{1520, 480}));
+  EXPECT_EQ(plot_size(3, layout), (cv::Size{1520, 960}));
+  layout.columns = 3;
+  layout.panel_width = 500;
+  layout.panel_height = 300;
+  EXPECT_EQ(plot_size(3, layout), (cv::Size{1500, 300}));
+  const PlotPanel panel{"seq", {{"a", {1.0, 0.9, 0.5, 0.1, 0.0}, 0.5}, {"b", {1.0, 0.9, 0.5, 0.1, 0.0}, 0.5}}};
+  const cv::Mat image = draw_success_plot({panel}, PlotLayout{});
+  ASSERT_EQ(image.size(), (cv::Size{760, 480}));
+  ASSERT_EQ(image.type(), CV_8UC3);
+  // Coloured (non-grey) pixels: the curves and the legend samples.
+  int coloured = 0;
+  for (int y = 0; y < image.rows; ++y) {
+    for (int x = 0; x < image.cols; ++x) {
+      const cv::Vec3b p = image.at<cv::Vec3b>(y, x);
+      coloured += (std::abs(p[0] - p[1]) > 40 || std::abs(p[1] - p[2]) > 40) ? 1 : 0;
+    }
+  }
+  EXPECT_GT(coloured, 500);
+}
+
+// ---- superion-eval end to end ------------------------------------------------------------------
+
+struct Output {
+  int exit_code = -1;
+  std::string out;  // stdout
+  std::string err;  // stderr
+};
+
+std::string read_text(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+Output run_eval(const std::string& args, const fs::path& work) {
+  const fs::path err = work / "stderr.txt";
+  const std::string command = std::string(SUPERION_EVAL) + " " + args + " 2>" + err.string();
+  Output o;
+  FILE* pipe = popen(command.c_str(), "r");
+  if (pipe == nullptr) return o;
+  char buffer[4096];
+  std::size_t n = 0;
+  while ((n = fread(buffer, 1, sizeof buffer, pipe)) > 0) o.out.append(buffer, n);
+  const int status = pclose(pipe);
+  o.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  o.err = read_text(err);
+  return o;
+}
+
+// A textured 28x22 patch moving right and down over a fixed textured background, 40 frames of
+// 160x120; OTB ground truth (1-based), frame 25 without a box (NaN row).
+fs::path make_sequence(const fs::path& dir, const std::string& name) {
+  const fs::path seq = dir / name;
+  fs::create_directories(seq / "img");
+  cv::RNG rng(17);
+  cv::Mat background(120, 160, CV_8UC3), patch(22, 28, CV_8UC3);
+  rng.fill(background, cv::RNG::UNIFORM, 40, 120);
+  cv::GaussianBlur(background, background, {7, 7}, 0);
+  rng.fill(patch, cv::RNG::UNIFORM, 0, 255);
+  cv::GaussianBlur(patch, patch, {3, 3}, 0);
+  patch(cv::Rect(4, 4, 20, 14)) += cv::Scalar(60, 90, 120);
+  std::ofstream gt(seq / "groundtruth_rect.txt");
+  for (int i = 0; i < 40; ++i) {
+    const int x = 30 + int(std::lround(1.5 * i)), y = 40 + i / 2;
+    cv::Mat frame = background.clone();
+    patch.copyTo(frame(cv::Rect(x, y, patch.cols, patch.rows)));
+    char file[32];
+    std::snprintf(file, sizeof file, "%04d.png", i + 1);
+    cv::imwrite((seq / "img" / file).string(), frame);
+    if (i == 25) {
+      gt << "NaN,NaN,NaN,NaN\n";
+    } else {
+      gt << x + 1 << "," << y + 1 << "," << patch.cols << "," << patch.rows << "\n";
+    }
+  }
+  return seq;
+}
+
+class EvalTrack : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    work_ = fs::temp_directory_path() / ("superion_eval_test_" + std::to_string(::getpid()) + "_" +
+                                         ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(work_);
+    fs::create_directories(work_);
+  }
+  void TearDown() override { fs::remove_all(work_); }
+
+  json::Value parse_output(const Output& o) {
+    EXPECT_EQ(o.exit_code, 0) << o.err;
+    Result<json::Value> v = json::parse(o.out);
+    EXPECT_TRUE(v.is_ok()) << (v.is_ok() ? "" : v.error()) << "\n" << o.out;
+    return v.is_ok() ? std::move(v).value() : json::Value{};
+  }
+
+  fs::path work_;
+};
+
+double mean_of(const json::Value& curve) {
+  double sum = 0.0;
+  for (const json::Value& v : curve.items()) sum += v.as_number();
+  return sum / double(curve.items().size());
+}
+
+void expect_curves_consistent(const json::Value& run) {
+  const json::Value* success = run.find("success_curve");
+  const json::Value* precision = run.find("precision_curve");
+  ASSERT_NE(success, nullptr);
+  ASSERT_NE(precision, nullptr);
+  ASSERT_EQ(success->items().size(), 21u);
+  ASSERT_EQ(precision->items().size(), 51u);
+  EXPECT_NEAR(mean_of(*success), run.find("success_auc")->as_number(), 2e-4);  // 4 decimals each
+  EXPECT_NEAR(precision->items()[20].as_number(), run.find("precision_20px")->as_number(), 1e-9);
+  for (std::size_t t = 1; t < success->items().size(); ++t) {
+    EXPECT_LE(success->items()[t].as_number(), success->items()[t - 1].as_number());
+  }
+  for (std::size_t d = 1; d < precision->items().size(); ++d) {
+    EXPECT_GE(precision->items()[d].as_number(), precision->items()[d - 1].as_number());
+  }
+}
+
+TEST_F(EvalTrack, JsonHasCurvesConsistentWithTheScoresAndKeepsItsShape) {
+  const fs::path seq = make_sequence(work_, "synthetic");
+  // One tracker: one run object (the existing keys unchanged).
+  const json::Value one = parse_output(run_eval("track --sequence " + seq.string() + " --tracker kcf --json", work_));
+  ASSERT_TRUE(one.is_object());
+  EXPECT_EQ(one.find("runs"), nullptr);
+  for (const char* key : {"sequence", "tracker", "frames", "scored_frames", "success_auc", "precision_20px", "fps",
+                          "cpu_fps", "detections", "lost_frames"}) {
+    EXPECT_NE(one.find(key), nullptr) << key;
+  }
+  EXPECT_EQ(one.find("sequence")->as_string(), "synthetic");
+  EXPECT_DOUBLE_EQ(one.find("frames")->as_number(), 40.0);
+  EXPECT_DOUBLE_EQ(one.find("scored_frames")->as_number(), 39.0);  // the NaN row is not scored
+  EXPECT_EQ(one.find("tre"), nullptr);
+  EXPECT_EQ(one.find("degrade"), nullptr);
+  expect_curves_consistent(one);
+  EXPECT_GT(one.find("success_auc")->as_number(), 0.5);  // the generated patch is easy to track
+
+  // Several: {sequence, frames, runs: [...], baseline, versus_baseline}.
+  const json::Value many = parse_output(
+      run_eval("track --sequence " + seq.string() + " --tracker kcf,struck,dat --baseline struck --json", work_));
+  ASSERT_NE(many.find("runs"), nullptr);
+  ASSERT_EQ(many.find("runs")->items().size(), 3u);
+  EXPECT_EQ(many.find("baseline")->as_string(), "struck");
+  EXPECT_EQ(many.find("versus_baseline")->items().size(), 2u);
+  for (const json::Value& run : many.find("runs")->items()) expect_curves_consistent(run);
+  EXPECT_DOUBLE_EQ(many.find("runs")->items()[0].find("success_auc")->as_number(), one.find("success_auc")->as_number());
+}
+
+TEST_F(EvalTrack, TreAndSreRunCountsAndTreFirstRunIsThePlainRun) {
+  const fs::path seq = make_sequence(work_, "synthetic");
+  const json::Value v =
+      parse_output(run_eval("track --sequence " + seq.string() + " --tracker kcf,struck --tre --sre --json", work_));
+  ASSERT_EQ(v.find("runs")->items().size(), 2u);
+  for (const json::Value& run : v.find("runs")->items()) {
+    const json::Value* tre = run.find("tre");
+    const json::Value* sre = run.find("sre");
+    ASSERT_NE(tre, nullptr);
+    ASSERT_NE(sre, nullptr);
+    const std::vector<json::Value>& tre_runs = tre->find("runs")->items();
+    const std::vector<json::Value>& sre_runs = sre->find("runs")->items();
+    ASSERT_EQ(tre_runs.size(), 8u);
+    ASSERT_EQ(sre_runs.size(), 8u);
+    EXPECT_DOUBLE_EQ(tre->find("run_count")->as_number(), 8.0);
+    EXPECT_DOUBLE_EQ(sre->find("run_count")->as_number(), 8.0);
+    // TRE starts: 0, 4, ..., 28 of 40 frames; each run to the end.
+    for (std::size_t k = 0; k < tre_runs.size(); ++k) {
+      EXPECT_DOUBLE_EQ(tre_runs[k].find("start_frame")->as_number(), double(4 * k));
+      EXPECT_DOUBLE_EQ(tre_runs[k].find("frames")->as_number(), double(40 - 4 * k));
+    }
+    // The first TRE run is the plain run.
+    EXPECT_DOUBLE_EQ(tre_runs[0].find("success_auc")->as_number(), run.find("success_auc")->as_number());
+    EXPECT_DOUBLE_EQ(tre_runs[0].find("precision_20px")->as_number(), run.find("precision_20px")->as_number());
+    EXPECT_DOUBLE_EQ(tre_runs[0].find("scored_frames")->as_number(), run.find("scored_frames")->as_number());
+    // Means, and the mean curves' means.
+    for (const json::Value* r : {tre, sre}) {
+      double mean = 0.0;
+      for (const json::Value& x : r->find("runs")->items()) mean += x.find("success_auc")->as_number() / 8.0;
+      EXPECT_NEAR(r->find("mean_auc")->as_number(), mean, 2e-4);
+      ASSERT_EQ(r->find("success_curve")->items().size(), 21u);
+      EXPECT_NEAR(mean_of(*r->find("success_curve")), r->find("mean_auc")->as_number(), 3e-4);
+    }
+    for (const json::Value& s : sre_runs) {
+      EXPECT_DOUBLE_EQ(std::abs(s.find("dx")->as_number()), 0.1);
+      EXPECT_DOUBLE_EQ(s.find("frames")->as_number(), 40.0);
+      EXPECT_LT(s.find("success_auc")->as_number(), run.find("success_auc")->as_number() + 0.2);
+    }
+  }
+  // The text output has both tables.
+  const Output text = run_eval("track --sequence " + seq.string() + " --tracker kcf --tre --sre", work_);
+  EXPECT_EQ(text.exit_code, 0) << text.err;
+  EXPECT_NE(text.out.find("TRE (8 runs from frames 0, 4, 8"), std::string::npos) << text.out;
+  EXPECT_NE(text.out.find("SRE (8 runs"), std::string::npos) << text.out;
+}
+
+TEST_F(EvalTrack, DegradedCopiesAreTrackedAndReported) {
+  const fs::path seq = make_sequence(work_, "synthetic");
+  for (const std::string kind : {"noise", "blur", "dark", "jpeg", "half"}) {
+    const json::Value v =
+        parse_output(run_eval("track --sequence " + seq.string() + " --tracker kcf --json --degrade " + kind, work_));
+    ASSERT_NE(v.find("degrade"), nullptr) << kind;
+    EXPECT_EQ(v.find("degrade")->as_string(), kind);
+    EXPECT_DOUBLE_EQ(v.find("scored_frames")->as_number(), 39.0) << kind;
+    expect_curves_consistent(v);
+    // Mild degradations of an easy sequence: still tracked (the truth was scaled with "half").
+    EXPECT_GT(v.find("success_auc")->as_number(), 0.4) << kind;
+  }
+  const Output text = run_eval("track --sequence " + seq.string() + " --tracker kcf --degrade half,noise", work_);
+  EXPECT_EQ(text.exit_code, 0) << text.err;
+  EXPECT_NE(text.out.find("degraded: half,noise"), std::string::npos) << text.out;
+  const Output bad = run_eval("track --sequence " + seq.string() + " --tracker kcf --degrade fog", work_);
+  EXPECT_NE(bad.exit_code, 0);
+  EXPECT_NE(bad.err.find("unknown degradation 'fog'"), std::string::npos) << bad.err;
+}
+
+TEST_F(EvalTrack, PlotSuccessWritesAPngAndFailsClearlyOnBadInput) {
+  const fs::path a = make_sequence(work_, "seq_a");
+  const fs::path b = make_sequence(work_, "seq_b");
+  std::ofstream(work_ / "a.json") << run_eval("track --sequence " + a.string() + " --tracker kcf,struck --json --tre", work_).out;
+  std::ofstream(work_ / "b.json") << run_eval("track --sequence " + b.string() + " --tracker kcf --json", work_).out;
+  const fs::path png = work_ / "plot.png";
+  Output o = run_eval("plot-success --input " + (work_ / "a.json").string() + " " + (work_ / "b.json").string() +
+                          " --output " + png.string(),
+                      work_);
+  ASSERT_EQ(o.exit_code, 0) << o.err;
+  EXPECT_NE(o.out.find("2 panel(s), 3 curve(s)"), std::string::npos) << o.out;
+  cv::Mat image = cv::imread(png.string(), cv::IMREAD_UNCHANGED);
+  ASSERT_FALSE(image.empty());
+  EXPECT_EQ(image.size(), (cv::Size{1520, 480}));  // two 760x480 panels side by side
+  EXPECT_EQ(image.channels(), 3);
+
+  // TRE curves, one panel, a chosen size.
+  o = run_eval("plot-success --input " + (work_ / "a.json").string() + " --protocol tre --panel-width 600 --panel-height 400 --output " +
+                   png.string(),
+               work_);
+  ASSERT_EQ(o.exit_code, 0) << o.err;
+  image = cv::imread(png.string(), cv::IMREAD_UNCHANGED);
+  EXPECT_EQ(image.size(), (cv::Size{600, 400}));
+  // b.json has no TRE.
+  o = run_eval("plot-success --input " + (work_ / "b.json").string() + " --protocol tre --output " + png.string(), work_);
+  EXPECT_NE(o.exit_code, 0);
+  EXPECT_NE(o.err.find("b.json"), std::string::npos) << o.err;
+  EXPECT_NE(o.err.find("--tre"), std::string::npos) << o.err;
+
+  // Malformed, missing, and not the evaluator's JSON: a message naming the file, non-zero exit.
+  std::ofstream(work_ / "bad.json") << "{\"sequence\": \"x\", \"runs\": [";
+  fs::remove(png);
+  o = run_eval("plot-success --input " + (work_ / "bad.json").string() + " --output " + png.string(), work_);
+  EXPECT_NE(o.exit_code, 0);
+  EXPECT_NE(o.err.find("bad.json: not valid JSON: line 1"), std::string::npos) << o.err;
+  EXPECT_FALSE(fs::exists(png));
+  o = run_eval("plot-success --input " + (work_ / "missing.json").string() + " --output " + png.string(), work_);
+  EXPECT_NE(o.exit_code, 0);
+  EXPECT_NE(o.err.find("cannot read " + (work_ / "missing.json").string()), std::string::npos) << o.err;
+  std::ofstream(work_ / "other.json") << "{\"dataset\": \"graf\", \"pairs\": []}";
+  o = run_eval("plot-success --input " + (work_ / "other.json").string() + " --output " + png.string(), work_);
+  EXPECT_NE(o.exit_code, 0);
+  EXPECT_NE(o.err.find("not superion-eval track --json output"), std::string::npos) << o.err;
+  o = run_eval("plot-success --input " + (work_ / "a.json").string() + " --output " + (work_ / "no_such_dir" / "p.png").string(),
+               work_);
+  EXPECT_NE(o.exit_code, 0);
+  EXPECT_NE(o.err.find("cannot write"), std::string::npos) << o.err;
+}
+
+TEST(EvalRealData, CrossingTreFirstRunIsThePlainRun) {
+  SUPERION_REQUIRE_DATA(crossing, "vision/otb_crossing");
+  const fs::path work = fs::temp_directory_path() / ("superion_eval_real_" + std::to_string(::getpid()));
+  fs::create_directories(work);
+  const Output o = run_eval("track --sequence " + crossing.string() + " --tracker kcf --tre --json", work);
+  fs::remove_all(work);
+  ASSERT_EQ(o.exit_code, 0) << o.err;
+  const Result<json::Value> v = json::parse(o.out);
+  ASSERT_TRUE(v.is_ok()) << v.error();
+  const json::Value* tre = v.value().find("tre");
+  ASSERT_NE(tre, nullptr);
+  ASSERT_EQ(tre->find("runs")->items().size(), 8u);
+  EXPECT_DOUBLE_EQ(tre->find("runs")->items()[0].find("success_auc")->as_number(), v.value().find("success_auc")->as_number());
+  expect_curves_consistent(v.value());
+  EXPECT_GT(v.value().find("success_auc")->as_number(), 0.5);
+}
+
+}  // namespace
+}  // namespace superion::eval
