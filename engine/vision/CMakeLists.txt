@@ -4,6 +4,7 @@ find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs features2d flann 
 
 add_library(superion_vision STATIC
   src/baseline_detector.cpp
+  src/color_histogram.cpp
   src/correlation.cpp
   src/descriptor_index.cpp
   src/detector.cpp

@@ -4,8 +4,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <tuple>
+#include <utility>
 #include <vector>
 
+#include "color_histogram.h"
 #include "config_check.h"
 #include "image_window.h"
 #include "scale_filter.h"
@@ -30,13 +33,43 @@ cv::Mat complex_divide(const cv::Mat& a, const cv::Mat& b) {
   return out;
 }
 
+// The correlation response's value at `at` and its PSR with the sidelobe = every element farther
+// than `exclusion_radius` cells (cyclically) from `at` (as find_peak, but around a given element:
+// the merged response's peak).
+std::pair<double, double> value_and_psr_at(const cv::Mat& response, cv::Point at, int exclusion_radius) {
+  const int rows = response.rows, cols = response.cols;
+  const auto wrapped = [](int i, int n) { return i > n / 2 ? i - n : i; };
+  double sum = 0.0, sum_sq = 0.0;
+  std::size_t count = 0;
+  for (int r = 0; r < rows; ++r) {
+    const bool near_row = std::abs(wrapped((r - at.y + rows) % rows, rows)) <= exclusion_radius;
+    const float* row = response.ptr<float>(r);
+    for (int c = 0; c < cols; ++c) {
+      if (near_row && std::abs(wrapped((c - at.x + cols) % cols, cols)) <= exclusion_radius) continue;
+      sum += row[c];
+      sum_sq += double(row[c]) * row[c];
+      ++count;
+    }
+  }
+  const double value = response.at<float>(at);
+  if (count < 2) return {value, 0.0};
+  const double mean = sum / double(count);
+  const double variance = std::max(0.0, sum_sq / double(count) - mean * mean);
+  return {value, (value - mean) / std::sqrt(variance + 1e-12)};
+}
+
 class Kcf final : public Tracker {
  public:
-  explicit Kcf(const KcfConfig& config) : config_(config), scale_filter_(config.scale) { config_.validate(); }
+  explicit Kcf(const KcfConfig& config)
+      : config_(config), scale_filter_(config_.scale, config_.use_color), histogram_(config_.color_histogram.bins) {
+    config_.validate();
+  }
   [[nodiscard]] std::string_view name() const override { return "kcf"; }
 
  protected:
-  [[nodiscard]] Input input() const override { return config_.use_color ? Input::bgr8 : Input::gray8; }
+  [[nodiscard]] Input input() const override {
+    return config_.use_color || config_.color_histogram.enabled ? Input::bgr8 : Input::gray8;
+  }
 
   void do_init(const cv::Mat& frame, const cv::Rect2d& box) override {
     const int cell = config_.cell_size_px;
@@ -59,8 +92,11 @@ class Kcf final : public Tracker {
     cv::dft(gaussian_labels(cells_, sigma), labels_spectrum_, cv::DFT_COMPLEX_OUTPUT);
     exclusion_radius_ = std::max(1, int(std::ceil(3.0 * sigma)));
 
-    model_ = features(frame, centre_).spectra;
+    const Sample x = features(frame, centre_);
+    model_ = x.spectra;
     alpha_spectrum_ = train(model_);
+    histogram_.clear();
+    if (config_.color_histogram.enabled) histogram_.learn(patch_, target_in_patch(x), 1.0);
     if (config_.scale.enabled) scale_filter_.init(frame, centre_, target_size_);
   }
 
@@ -72,7 +108,26 @@ class Kcf final : public Tracker {
     cv::dft(gaussian_correlation(model_, z.spectra, config_.kernel_sigma), k_spectrum, cv::DFT_COMPLEX_OUTPUT);
     cv::mulSpectrums(k_spectrum, alpha_spectrum_, response_spectrum, 0);
     cv::idft(response_spectrum, response, cv::DFT_SCALE | cv::DFT_REAL_OUTPUT);
-    const ResponsePeak peak = find_peak(response, exclusion_radius_);
+    // With the colour model (Staple): the per-pixel foreground likelihood of the
+    // same window, averaged over a box of the target's size at every cell shift of the response
+    // (aligned with it: shift d moves the box by d cells from the window's centre), merged as
+    // (1 - alpha) CF + alpha score. The peak of the merged response gives the translation; the
+    // confidence and the PSR stay the correlation response's, at that peak.
+    ResponsePeak peak;
+    if (config_.color_histogram.enabled && !histogram_.empty()) {
+      histogram_.likelihood(patch_, likelihood_);
+      const cv::Size2d box = target_in_patch(z).size();
+      const cv::Mat scores = detail::box_mean_scores(likelihood_, {0.5 * (patch_.cols - 1), 0.5 * (patch_.rows - 1)},
+                                                     box, config_.cell_size_px, cells_);
+      const double alpha = config_.color_histogram.merge_factor;
+      cv::addWeighted(response, 1.0 - alpha, scores, alpha, 0.0, merged_);
+      peak = find_peak(merged_, exclusion_radius_);
+      cv::Point at;
+      cv::minMaxLoc(merged_, nullptr, nullptr, nullptr, &at);
+      std::tie(peak.value, peak.psr) = value_and_psr_at(response, at, exclusion_radius_);
+    } else {
+      peak = find_peak(response, exclusion_radius_);
+    }
     // A shift of d cells moves the target by d * cell template px = d * cell * (window / patch) frame px.
     const double px_per_cell_x = config_.cell_size_px * z.window.width / patch_size_.width;
     const double px_per_cell_y = config_.cell_size_px * z.window.height / patch_size_.height;
@@ -104,11 +159,15 @@ class Kcf final : public Tracker {
     interpolate(model_, x.spectra, config_.interp_factor);
     cv::addWeighted(alpha_spectrum_, 1.0 - config_.interp_factor, alpha, config_.interp_factor, 0.0, alpha_spectrum_);
     if (config_.scale.enabled) scale_filter_.learn(frame, centre_, scale_);
+    if (config_.color_histogram.enabled) {
+      histogram_.learn(patch_, target_in_patch(x), config_.color_histogram.learning_rate);
+    }
   }
 
   void do_reset() override {
     model_ = {};
     alpha_spectrum_.release();
+    histogram_.clear();
     learn_frame_.release();
   }
 
@@ -124,11 +183,14 @@ class Kcf final : public Tracker {
   Sample features(const cv::Mat& frame, const cv::Point2d& centre) {
     const detail::ImageWindow w = detail::sample_window(
         frame, centre, {window_size_.width * scale_, window_size_.height * scale_}, patch_size_);
+    patch_ = w.pixels;  // for the colour histogram
     if (w.pixels.channels() == 1) {
       compute_fhog(w.pixels, config_.cell_size_px, planes_);
     } else {
       cv::cvtColor(w.pixels, gray_, cv::COLOR_BGR2GRAY);
       compute_fhog(gray_, config_.cell_size_px, planes_);
+    }
+    if (w.pixels.channels() == 3 && config_.use_color) {
       // Colour: the CIE Lab mean of every cell, centred and scaled to [-0.5, 0.5], as three more
       // channels (fHOG sees only grey edges; a bright or coloured target on texture needs this).
       // (Lab of the cell's mean colour: the cells are small, and it costs a 16th of the pixels.)
@@ -136,6 +198,16 @@ class Kcf final : public Tracker {
       detail::append_lab_planes(cell_colors_, planes_);
     }
     return {to_spectra(planes_, cosine_window_), w.centre, w.size};
+  }
+
+  // The target's box in the patch of `s` (patch px, edge coordinates): the current centre and size
+  // mapped from frame px by the window's resampling.
+  [[nodiscard]] cv::Rect2d target_in_patch(const Sample& s) const {
+    const double fx = patch_size_.width / s.window.width, fy = patch_size_.height / s.window.height;
+    const cv::Point2d c{0.5 * (patch_size_.width - 1) + (centre_.x - s.centre.x) * fx,
+                        0.5 * (patch_size_.height - 1) + (centre_.y - s.centre.y) * fy};
+    const cv::Size2d size{target_size_.width * scale_ * fx, target_size_.height * scale_ * fy};
+    return {c.x + 0.5 - 0.5 * size.width, c.y + 0.5 - 0.5 * size.height, size.width, size.height};
   }
 
   // Kernel ridge regression in the Fourier domain: alpha^ = y^ / (k^{xx} + lambda) (eq. 17).
@@ -148,6 +220,7 @@ class Kcf final : public Tracker {
 
   KcfConfig config_;
   detail::ScaleFilter scale_filter_;
+  detail::ColorHistogram histogram_;
   cv::Size2d target_size_;  // at init, frame px
   cv::Point2d centre_;      // pixel-centre coordinates
   double scale_ = 1.0;
@@ -158,6 +231,8 @@ class Kcf final : public Tracker {
   int exclusion_radius_ = 1;
   std::vector<cv::Mat> planes_;  // reused feature buffers
   cv::Mat gray_, cell_colors_;
+  cv::Mat patch_;                // the last sampled window (template px, 8-bit), for the histogram
+  cv::Mat likelihood_, merged_;  // reused buffers
   cv::Mat learn_frame_;  // the estimated frame until do_learn
 };
 
@@ -192,6 +267,13 @@ void KcfConfig::validate(std::string_view prefix) const {
   detail::require_above(prefix, "interp_factor", interp_factor, 0.0, 1.0);
   detail::require_above(prefix, "output_sigma_factor", output_sigma_factor, 0.0, 1.0);
   scale.validate(detail::key_name(prefix, "scale"));
+  color_histogram.validate(detail::key_name(prefix, "color_histogram"));
+}
+
+void ColorHistogramConfig::validate(std::string_view prefix) const {
+  detail::require_in_range(prefix, "bins", bins, 2, 64);
+  detail::require_in_range(prefix, "merge_factor", merge_factor, 0.0, 1.0);
+  detail::require_above(prefix, "learning_rate", learning_rate, 0.0, 1.0);
 }
 
 std::unique_ptr<Tracker> make_kcf_tracker(const KcfConfig& config) { return std::make_unique<Kcf>(config); }

@@ -91,7 +91,7 @@ void ScaleFilter::prepare_window(const cv::Mat& frame, const cv::Point2d& centre
       sample_window(frame, centre, {base_size_.width * scale * largest, base_size_.height * scale * largest}, big_size);
   // Grey for fHOG; with a colour frame also the CIE Lab of each cell's mean colour (three colour
   // channels per cell, as in the translation filter).
-  big_bgr_ = big.pixels;
+  big_bgr_ = use_color_ ? big.pixels : cv::Mat();
   big_gray_ = big.pixels;
   if (big.pixels.channels() == 3) cv::cvtColor(big.pixels, big_gray_, cv::COLOR_BGR2GRAY);
   // Frame px per big px, per axis, and the big image's pixel of the (unrounded) centre.

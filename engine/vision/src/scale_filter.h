@@ -12,7 +12,9 @@ namespace superion::vision::detail {
 
 class ScaleFilter {
  public:
-  explicit ScaleFilter(const ScaleFilterConfig& config) : config_(config) {}
+  // use_color: with a BGR frame, the Lab of each cell's mean colour beside fHOG (else fHOG only).
+  explicit ScaleFilter(const ScaleFilterConfig& config, bool use_color = true)
+      : config_(config), use_color_(use_color) {}
 
   // `frame` is 8-bit grey or BGR (the samples are made grey).
   // Learns the first model at `centre` with the box `target_size` (frame px) of scale 1.
@@ -35,6 +37,7 @@ class ScaleFilter {
   void sample_column(int i);
 
   ScaleFilterConfig config_;
+  bool use_color_ = true;
   cv::Size2d base_size_;     // init's box, frame px
   cv::Size model_size_;      // px every scale sample is resampled to
   cv::Mat factors_;          // 1 x S, the sampled scales (S = config.sampled_scales)

@@ -3,7 +3,9 @@
 // "High-Speed Tracking with Kernelized Correlation Filters", TPAMI 2015) with a DSST scale filter
 // (Danelljan, Häger, Shahbaz Khan, Felsberg, "Accurate Scale Estimation for Robust Visual
 // Tracking", BMVC 2014). Every update reports the response peak as its confidence and the
-// peak-to-sidelobe ratio (TrackerUpdate::psr), which DAT uses as a loss cue.
+// peak-to-sidelobe ratio (TrackerUpdate::psr), which DAT uses as a loss cue. Optionally merged with
+// Staple's colour-histogram score (Bertinetto et al., CVPR 2016) for the translation; the confidence
+// and the PSR are then the correlation response's, at the merged peak.
 #include <memory>
 #include <string_view>
 
@@ -31,6 +33,21 @@ struct ScaleFilterConfig {
   void validate(std::string_view prefix = "scale") const;
 };
 
+// Staple's colour model (Bertinetto et al., CVPR 2016): foreground / background colour histograms
+// learnt from the target box and the ring around it, whose per-pixel foreground likelihood, averaged
+// over a box of the target's size at every translation, is merged with the correlation response:
+// (1 - merge_factor) * CF + merge_factor * histogram score; the peak of the sum gives the
+// translation. Defaults are the paper's except merge_factor (paper 0.3, for its linear DCF; with our
+// Gaussian-kernel KCF 0.3 lost accuracy, 0.4-0.5 did better on both sequences: docs/vision.md).
+struct ColorHistogramConfig {
+  bool enabled = true;
+  int bins = 32;                // per channel (bins^3 joint BGR bins; bins for a grey frame), [2, 64]
+  double merge_factor = 0.4;    // alpha, weight of the histogram score, [0, 1]; 0: the histogram has no effect
+  double learning_rate = 0.04;  // histogram interpolation factor, (0, 1]
+
+  void validate(std::string_view prefix = "color_histogram") const;
+};
+
 struct KcfConfig {  // defaults are the paper's HOG settings (TPAMI 2015, Table 1 / sec. 6)
   int cell_size_px = 4;              // fHOG cell side, in template pixels, [1, 16]
   double padding = 1.5;              // the window is (1 + padding) x the target, [0, 5]
@@ -45,6 +62,7 @@ struct KcfConfig {  // defaults are the paper's HOG settings (TPAMI 2015, Table 
   // Three CIE Lab channels (cell means) beside the 31 fHOG ones; false: fHOG of grey only.
   bool use_color = true;
   ScaleFilterConfig scale{};
+  ColorHistogramConfig color_histogram{};
 
   void validate(std::string_view prefix = "kcf") const;
 };
