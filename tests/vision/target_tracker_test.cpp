@@ -229,6 +229,61 @@ TEST(Dat, TexturelessRoiIsTrackedButReported) {
   EXPECT_EQ(r.mode, TrackMode::track) << r.note;
 }
 
+// A small target (8x26 px, like a far pedestrian), seen with sub-pixel shifts and sensor noise:
+// its PHOG on a 4x4 grid has cells of 2x6 px, whose histograms are noise that declares correct
+// frames lost; the check keeps to the levels with cells of phog_min_cell_px.
+cv::Mat small_target_frame(const cv::Mat& background, const cv::Mat& patch, int k) {
+  // Shifted by a fraction of a pixel and squeezed or stretched by up to 15 % (a walking figure).
+  const double sx = 1.0 + 0.15 * std::sin(0.9 * k);
+  const cv::Mat shift = (cv::Mat_<double>(2, 3) << sx, 0, 0.37 * (k % 3) + 4.0 * (1.0 - sx), 0, 1, 0.29 * (k % 4));
+  cv::Mat moved;
+  cv::warpAffine(patch, moved, shift, patch.size(), cv::INTER_LINEAR, cv::BORDER_REFLECT);
+  cv::Mat frame = testing::paste(background, moved, {100 + k, 100 + k / 2});
+  cv::Mat noise(frame.size(), CV_16SC3);
+  cv::RNG rng(std::uint64_t(1000 + k));
+  rng.fill(noise, cv::RNG::NORMAL, 0, 8);
+  frame.convertTo(frame, CV_16SC3);
+  frame += noise;
+  frame.convertTo(frame, CV_8UC3);
+  return frame;
+}
+
+int tracked_frames_of_a_small_target(double phog_min_cell_px) {
+  const cv::Mat background = testing::textured_image({320, 240}, 51);
+  cv::Mat patch = testing::textured_image({8, 26}, 52, 8);
+  patch.convertTo(patch, CV_8UC3, 0.5, 60);  // low contrast, as a figure far away
+  TargetTrackerConfig c;
+  c.phog_min_cell_px = phog_min_cell_px;
+  TargetTracker dat(c);
+  if (!dat.start(small_target_frame(background, patch, 0), {100, 100, 8, 26}).is_ok()) return -1;
+  int tracked = 0;
+  for (int k = 1; k <= 40; ++k) {
+    const TrackFrame r = dat.process(small_target_frame(background, patch, k));
+    if (r.mode == TrackMode::track && iou(r.box, {100.0 + k, 100.0 + k / 2, 8, 26}) > 0.4) ++tracked;
+  }
+  return tracked;
+}
+
+TEST(Dat, ASmallTargetIsCheckedOnThePyramidLevelsItsSizeCarries) {
+  const int coarse = tracked_frames_of_a_small_target(8.0), every_level = tracked_frames_of_a_small_target(0.0);
+  EXPECT_GE(coarse, 25) << "every level: " << every_level;
+  EXPECT_GE(coarse, every_level + 5);
+}
+
+TEST(Dat, TheModelKeepsItsPhogAtEveryLevelCount) {
+  const Scene scene;
+  const Result<TargetModel> m = build_target_model(scene.frame({100, 80}), Scene::box({100, 80}), TargetModelConfig{});
+  ASSERT_TRUE(m.is_ok()) << m.error();
+  const PhogConfig phog;
+  ASSERT_EQ(m.value().phog_by_levels.size(), std::size_t(phog.levels + 1));
+  for (int l = 0; l <= phog.levels; ++l) {
+    PhogConfig fewer = phog;
+    fewer.levels = l;
+    EXPECT_EQ(m.value().phog_by_levels[std::size_t(l)].histogram.size(), phog_length(fewer));
+  }
+  EXPECT_EQ(m.value().phog_by_levels.back().histogram, m.value().phog.histogram);
+}
+
 TEST(Dat, UpdateModelReplacesTheModelButNotWithATexturelessOne) {
   const Scene scene;
   TargetTracker dat;

@@ -43,6 +43,14 @@ Result<TargetModel> build_target_model(const cv::Mat& frame, const cv::Rect2d& r
   Result<Phog> phog = compute_phog(gray.value(), model.roi, config.phog);
   if (!phog) return phog.status();
   model.phog = std::move(phog.value());
+  for (int levels = 0; levels < config.phog.levels; ++levels) {
+    PhogConfig fewer = config.phog;
+    fewer.levels = levels;
+    Result<Phog> coarse = compute_phog(gray.value(), model.roi, fewer);
+    if (!coarse) return coarse.status();
+    model.phog_by_levels.push_back(std::move(coarse.value()));
+  }
+  model.phog_by_levels.push_back(model.phog);
   return model;
 }
 

@@ -1,7 +1,9 @@
 #include "superion/vision/target_tracker.h"
 
 #include <chrono>
+#include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <stdexcept>
 
 #include "config_check.h"
@@ -67,6 +69,7 @@ void TargetTrackerConfig::validate(std::string_view prefix) const {
   }
   trackers.validate(detail::key_name(prefix, "trackers"));
   detail::require_above(prefix, "phog_loss_threshold", phog_loss_threshold, 0.0, 2.0);
+  detail::require_in_range(prefix, "phog_min_cell_px", phog_min_cell_px, 0.0, 256.0);
   detail::require_in_range(prefix, "psr_loss_threshold", psr_loss_threshold, 0.0, 1e6);
   detail::require_in_range(prefix, "confidence_drop_ratio", confidence_drop_ratio, 0.0, 0.999);
   detail::require_above(prefix, "confidence_mean_rate", confidence_mean_rate, 0.0, 1.0);
@@ -239,9 +242,12 @@ std::optional<std::string> TargetTracker::loss_cause(const cv::Mat& frame, const
              std::to_string(config_.confidence_drop_ratio) + " x its mean " + std::to_string(confidence_mean_);
     }
   }
-  const Result<Phog> phog = compute_phog(frame, update.box, config_.model.phog);
+  const int levels = phog_levels_for(update.box);
+  PhogConfig phog_config = config_.model.phog;
+  phog_config.levels = levels;
+  const Result<Phog> phog = compute_phog(frame, update.box, phog_config);
   if (!phog) return "PHOG: " + phog.error();
-  const double distance = chi_square_distance(phog.value().histogram, model_->phog.histogram);
+  const double distance = chi_square_distance(phog.value().histogram, model_->phog_by_levels[std::size_t(levels)].histogram);
   result.phog_distance = static_cast<float>(distance);
   if (distance > config_.phog_loss_threshold) {
     return "PHOG distance " + std::to_string(distance) + " > " + std::to_string(config_.phog_loss_threshold);
@@ -281,6 +287,16 @@ FrameFollowUp TargetTracker::finish_frame() {
   }
   out.processing_time_ms = elapsed_ms(start);
   return out;
+}
+
+int TargetTracker::phog_levels_for(const cv::Rect2d& box) const {
+  const int all = config_.model.phog.levels;
+  if (config_.phog_min_cell_px <= 0.0) return all;
+  const double side = std::min({box.width, box.height, model_->roi.width, model_->roi.height});
+  // Level l divides each side in 2^l cells.
+  int levels = 0;
+  while (levels < all && side / double(1 << (levels + 1)) >= config_.phog_min_cell_px) ++levels;
+  return levels;
 }
 
 bool TargetTracker::adopt_detection(const cv::Mat& frame, const DetectionResult& detection, TrackFrame& result) {

@@ -38,6 +38,9 @@ struct TargetModel {
   std::vector<cv::KeyPoint> keypoints;  // model-frame pixels, all inside roi
   cv::Mat descriptors;                  // CV_32F, one row of 128 per keypoint
   Phog phog;                            // of roi
+  // PHOG of roi with 0, 1, ..., phog.levels pyramid levels (the last is `phog`): the loss check
+  // of a small box compares only the levels whose cells are large enough (TargetTrackerConfig).
+  std::vector<Phog> phog_by_levels;
   ModelQuality quality;
 };
 

@@ -41,6 +41,11 @@ struct TargetTrackerConfig {
   // its stand-alone default (0.5): below the threshold OpenCV's KCF stops moving and adapting.
   TrackerOptions trackers{.opencv_kcf = {.detect_threshold = 0.2}};
   double phog_loss_threshold = 0.9;    // chi-square PHOG distance above which the track is lost, (0, 2]
+  // The PHOG check uses only the pyramid levels whose cells keep at least this many pixels on the
+  // shorter side of the box (and of the model's ROI): a 4x4 grid over a 8x25 px box has cells of
+  // 2x6 px, whose orientation histograms are noise, so a small target would be declared lost on
+  // correct frames. Level 0 (the whole box) is always used. 0 = always every level. [0, 256]
+  double phog_min_cell_px = 8.0;
   // Second loss cues, the tracker's own, used only when the target can be re-detected (a textured
   // model): on a textureless target a loss cannot be undone by the detector, and these cues also
   // fire on hard but correct frames. A tracker without them (NaN) gives no cue; 0 = off.
@@ -131,6 +136,7 @@ class TargetTracker {
   std::optional<std::string> loss_cause(const cv::Mat& frame, const TrackerUpdate& update, TrackFrame& result) const;
   bool adopt_detection(const cv::Mat& frame, const DetectionResult& detection, TrackFrame& result);
   void update_confidence_mean(float confidence);
+  [[nodiscard]] int phog_levels_for(const cv::Rect2d& box) const;  // pyramid levels the PHOG check uses
 
   struct PendingFrame {
     cv::Mat frame;
