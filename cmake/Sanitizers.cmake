@@ -28,7 +28,11 @@ if(SUPERION_SANITIZE)
   set(SUPERION_SANITIZER_ENV
       "ASAN_OPTIONS=detect_leaks=1:check_initialization_order=1:strict_init_order=1"
       "LSAN_OPTIONS=suppressions=${supp_dir}/lsan.supp:print_suppressions=0"
-      "UBSAN_OPTIONS=suppressions=${supp_dir}/ubsan.supp:print_stacktrace=1:halt_on_error=1")
+      "UBSAN_OPTIONS=suppressions=${supp_dir}/ubsan.supp:print_stacktrace=1:halt_on_error=1"
+      # OpenCV's gphoto2 backend, probed by every VideoCapture::open, runs libgphoto2's USB camera
+      # autodetection, which leaks inside libgphoto2/libusb (a system library) through frames that
+      # fast unwinding cannot name for a suppression; no camera of ours is a gphoto2 camera.
+      "OPENCV_VIDEOIO_PRIORITY_GPHOTO2=0")
   if(NOT CMAKE_CROSSCOMPILING_EMULATOR)
     set(CMAKE_CROSSCOMPILING_EMULATOR ${CMAKE_COMMAND} -E env ${SUPERION_SANITIZER_ENV})
   endif()

@@ -22,6 +22,7 @@ supp=$root/tests/sanitizers
 export ASAN_OPTIONS=detect_leaks=1:check_initialization_order=1:strict_init_order=1
 export LSAN_OPTIONS=suppressions=$supp/lsan.supp:print_suppressions=0
 export UBSAN_OPTIONS=suppressions=$supp/ubsan.supp:print_stacktrace=1:halt_on_error=1
+export OPENCV_VIDEOIO_PRIORITY_GPHOTO2=0  # libgphoto2's USB autodetection leaks (cmake/Sanitizers.cmake)
 # DDS on loopback only: tests never inherit a deployment's configuration.
 unset CYCLONEDDS_URI
 # Instrumented code runs 2-4x slower: the default per-test timeout is twice the normal suite's.

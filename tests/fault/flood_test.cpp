@@ -70,10 +70,13 @@ TEST(Flood, TheEngineStaysBoundedAndResponsiveUnderFloodsOfBadInputAndCommands) 
   const double rss_before = rss_mib(engine.pid());
   ASSERT_GT(rss_before, 0);
 
-  // The flood: 3 s of 10,000 commands a second (every one distinct), a 640x480 all-NaN cloud at
-  // 30 Hz, and images that are too big or inconsistent at 10 Hz. Bounded by time and count.
+  // The flood: 30,000 commands at 10,000 a second (every one distinct; 3 s), a 640x480 all-NaN
+  // cloud at 30 Hz, and images that are too big or inconsistent at 10 Hz. Bounded by count and by
+  // time: an instrumented build (ASan) cannot write that fast, so its flood lasts up to 10 s at
+  // the rate it can.
+  constexpr std::uint64_t kFloodCommands = 30000;
   const auto start = std::chrono::steady_clock::now();
-  const auto end = start + 3s;
+  const auto end = start + 10s;
   const msg::PointCloud2 cloud = nan_cloud(640, 480);
   msg::Image oversize;  // 8000 x 4000 rgb8: 96 MB, past the 64 MiB limit
   oversize.width = 8000;
@@ -92,7 +95,7 @@ TEST(Flood, TheEngineStaysBoundedAndResponsiveUnderFloodsOfBadInputAndCommands) 
   auto next_cloud = start, next_image = start, next_sample = start;
   std::vector<transport::Sample<msg::Heartbeat>> beats;
   std::vector<transport::Sample<msg::CommandAck>> taken;
-  for (auto now = start; now < end; now = std::chrono::steady_clock::now()) {
+  for (auto now = start; now < end && sent < kFloodCommands; now = std::chrono::steady_clock::now()) {
     // 100 commands per 10 ms slot: 10,000 a second.
     for (int i = 0; i < 100; ++i) {
       msg::OperatorCommand c;

@@ -102,7 +102,7 @@ void run_auv(const Options& o, transport::Participant& p) {
   const auto start_time = Clock::now();
   double next_camera = 0, next_nav = 0;
   std::vector<transport::Sample<msg::TwistStamped>> cmds;
-  std::uint64_t steps = 0;
+  std::uint64_t steps = 0, iterations = 0;
   while (!g_stop) {
     const double t = std::chrono::duration<double>(Clock::now() - start_time).count();
     const double now_wall = static_cast<double>(wall_ns()) * 1e-9;
@@ -125,9 +125,15 @@ void run_auv(const Options& o, transport::Participant& p) {
           (d.pitch ? 0.0 : tw.angular.y), (d.yaw ? 0.0 : tw.angular.z);
       vehicle.command(v, r.data.header.stamp.sec + r.data.header.stamp.nanosec * 1e-9);
     }
-    vehicle.step(physics_dt, now_wall);
+    // The physics keeps up with the wall clock: the steps a slow iteration (a slow render on a
+    // busy or instrumented build) missed are made up here, cheaply, so that the vehicle's motion
+    // (and its stop on stale commands) stays in real time; the camera drops frames instead.
+    do {
+      vehicle.step(physics_dt, now_wall);
+      ++steps;
+    } while (static_cast<double>(steps) * physics_dt < t);
     if (t >= next_nav) {
-      next_nav += 0.1;
+      next_nav = std::max(next_nav + 0.1, t);
       const std::int64_t ns = wall_ns();
       msg::VehicleNavigation nav;
       nav.header = {to_time_msg(ns), "world_ned"};
@@ -148,7 +154,7 @@ void run_auv(const Options& o, transport::Participant& p) {
       altitude_writer.write(r);
     }
     if (t >= next_camera) {
-      next_camera += 1.0 / o.camera_rate_hz;
+      next_camera = std::max(next_camera + 1.0 / o.camera_rate_hz, t);  // late: no burst of catch-up frames
       const sim::CameraFrame f = camera.render(vehicle.T_world_robot() * T_robot_camera);
       const std::int64_t ns = wall_ns();
       const msg::Header h{to_time_msg(ns), "camera"};
@@ -163,7 +169,7 @@ void run_auv(const Options& o, transport::Participant& p) {
       truth.image_height = static_cast<std::uint32_t>(cc.height);
       truth_writer.write(truth);
     }
-    if (++steps % 500 == 0 && vehicle.command_is_stale(now_wall)) spdlog::debug("sim AUV: no fresh command, holding still");
+    if (++iterations % 500 == 0 && vehicle.command_is_stale(now_wall)) spdlog::debug("sim AUV: no fresh command, holding still");
     std::this_thread::sleep_until(start_time + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(steps * physics_dt)));
   }
 }
