@@ -126,7 +126,10 @@ void fill_cloud(const msg::PointCloud2& m, const XyzReaders& r, pcl::PointCloud<
   cloud.width = m.width;
   cloud.height = m.height;
   bool dense = true;
-  for (std::uint32_t row = 0; row < m.height; ++row) {
+  // No points when the width is 0, whatever the height says: a message of width 0 and height 2^31
+  // (valid: its rows are empty) must not cost 2^31 empty rows (found by fuzzing).
+  const std::uint32_t rows = m.width == 0 ? 0 : m.height;
+  for (std::uint32_t row = 0; row < rows; ++row) {
     const std::uint8_t* base = m.data.data() + std::size_t{row} * m.row_step;
     for (std::uint32_t col = 0; col < m.width; ++col) {
       const std::uint8_t* p = base + std::size_t{col} * m.point_step;

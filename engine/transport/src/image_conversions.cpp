@@ -178,6 +178,12 @@ Result<cv::Mat> from_compressed_msg(const msg::CompressedImage& image) {
     return Result<cv::Mat>::error("from_compressed_msg: data is neither JPEG nor PNG (format '" +
                                   image.format + "')");
   }
+  // cv::imdecode takes the first decoder whose signature matches, and the DICOM one (GDCM, which
+  // aborts the process on a malformed file) comes before JPEG and PNG and looks only at bytes
+  // 128..131: a JPEG or PNG magic with "DICM" there would go to it (found by fuzzing).
+  if (d.size() >= 132 && d[128] == 'D' && d[129] == 'I' && d[130] == 'C' && d[131] == 'M') {
+    return Result<cv::Mat>::error("from_compressed_msg: data carries a DICOM signature, not a camera image");
+  }
   const auto size = declared_size(d, png_magic);
   if (!size) return Result<cv::Mat>::error("from_compressed_msg: no image header found (corrupt data)");
   if (size->width <= 0 || size->height <= 0 || size->width > static_cast<int>(kMaxImageSide) ||
