@@ -93,6 +93,28 @@ cv::Mat gaussian_labels(const cv::Size& size, double sigma) {
   return labels;
 }
 
+double peak_to_sidelobe_ratio(const cv::Mat& response, cv::Point at, int exclusion_radius) {
+  CV_Assert(response.type() == CV_32F && !response.empty());
+  const int rows = response.rows, cols = response.cols;
+  // Sidelobe statistics over the elements outside the (cyclic) exclusion square.
+  double sum = 0.0, sum_sq = 0.0;
+  std::size_t count = 0;
+  for (int r = 0; r < rows; ++r) {
+    const bool near_row = std::abs(wrapped((r - at.y + rows) % rows, rows)) <= exclusion_radius;
+    const float* row = response.ptr<float>(r);
+    for (int c = 0; c < cols; ++c) {
+      if (near_row && std::abs(wrapped((c - at.x + cols) % cols, cols)) <= exclusion_radius) continue;
+      sum += row[c];
+      sum_sq += double(row[c]) * row[c];
+      ++count;
+    }
+  }
+  if (count < 2) return 0.0;
+  const double mean = sum / double(count);
+  const double variance = std::max(0.0, sum_sq / double(count) - mean * mean);
+  return (double(response.at<float>(at)) - mean) / std::sqrt(variance + 1e-12);
+}
+
 ResponsePeak find_peak(const cv::Mat& response, int exclusion_radius) {
   CV_Assert(response.type() == CV_32F && !response.empty());
   const int rows = response.rows, cols = response.cols;
@@ -108,24 +130,7 @@ ResponsePeak find_peak(const cv::Mat& response, int exclusion_radius) {
   peak.shift.y = wrapped(at.y, rows) +
                  (rows >= 3 ? parabola_offset(value(at.y - 1, at.x), max_value, value(at.y + 1, at.x)) : 0.0);
 
-  // Sidelobe statistics over the elements outside the (cyclic) exclusion square.
-  double sum = 0.0, sum_sq = 0.0;
-  std::size_t count = 0;
-  for (int r = 0; r < rows; ++r) {
-    const bool near_row = std::abs(wrapped((r - at.y + rows) % rows, rows)) <= exclusion_radius;
-    const float* row = response.ptr<float>(r);
-    for (int c = 0; c < cols; ++c) {
-      if (near_row && std::abs(wrapped((c - at.x + cols) % cols, cols)) <= exclusion_radius) continue;
-      sum += row[c];
-      sum_sq += double(row[c]) * row[c];
-      ++count;
-    }
-  }
-  if (count >= 2) {
-    const double mean = sum / double(count);
-    const double variance = std::max(0.0, sum_sq / double(count) - mean * mean);
-    peak.psr = (max_value - mean) / std::sqrt(variance + 1e-12);
-  }
+  peak.psr = peak_to_sidelobe_ratio(response, at, exclusion_radius);
   return peak;
 }
 

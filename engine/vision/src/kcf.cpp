@@ -4,7 +4,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <tuple>
 #include <utility>
 #include <vector>
 
@@ -31,31 +30,6 @@ cv::Mat complex_divide(const cv::Mat& a, const cv::Mat& b) {
     }
   }
   return out;
-}
-
-// The correlation response's value at `at` and its PSR with the sidelobe = every element farther
-// than `exclusion_radius` cells (cyclically) from `at` (as find_peak, but around a given element:
-// the merged response's peak).
-std::pair<double, double> value_and_psr_at(const cv::Mat& response, cv::Point at, int exclusion_radius) {
-  const int rows = response.rows, cols = response.cols;
-  const auto wrapped = [](int i, int n) { return i > n / 2 ? i - n : i; };
-  double sum = 0.0, sum_sq = 0.0;
-  std::size_t count = 0;
-  for (int r = 0; r < rows; ++r) {
-    const bool near_row = std::abs(wrapped((r - at.y + rows) % rows, rows)) <= exclusion_radius;
-    const float* row = response.ptr<float>(r);
-    for (int c = 0; c < cols; ++c) {
-      if (near_row && std::abs(wrapped((c - at.x + cols) % cols, cols)) <= exclusion_radius) continue;
-      sum += row[c];
-      sum_sq += double(row[c]) * row[c];
-      ++count;
-    }
-  }
-  const double value = response.at<float>(at);
-  if (count < 2) return {value, 0.0};
-  const double mean = sum / double(count);
-  const double variance = std::max(0.0, sum_sq / double(count) - mean * mean);
-  return {value, (value - mean) / std::sqrt(variance + 1e-12)};
 }
 
 class Kcf final : public Tracker {
@@ -124,7 +98,8 @@ class Kcf final : public Tracker {
       peak = find_peak(merged_, exclusion_radius_);
       cv::Point at;
       cv::minMaxLoc(merged_, nullptr, nullptr, nullptr, &at);
-      std::tie(peak.value, peak.psr) = value_and_psr_at(response, at, exclusion_radius_);
+      peak.value = response.at<float>(at);
+      peak.psr = peak_to_sidelobe_ratio(response, at, exclusion_radius_);
     } else {
       peak = find_peak(response, exclusion_radius_);
     }

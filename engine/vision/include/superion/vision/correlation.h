@@ -50,4 +50,8 @@ struct ResponsePeak {
 // farther than `exclusion_radius` cells (cyclically) from the maximum.
 ResponsePeak find_peak(const cv::Mat& response, int exclusion_radius);
 
+// The PSR of a CV_32F response at the element `at` (not necessarily its maximum: KCF with the colour
+// model reads the correlation response at the merged response's peak), with the same sidelobe.
+double peak_to_sidelobe_ratio(const cv::Mat& response, cv::Point at, int exclusion_radius);
+
 }  // namespace superion::vision
