@@ -93,8 +93,8 @@ struct EngineConfig {
   int realtime_priority = 0;
   // Keep the engine's memory resident and reused: mlockall (current and future pages) and a
   // malloc that neither trims the heap nor maps large blocks of their own, so that a frame's
-  // buffers are warm pages instead of fresh ones to fault in (docs/engine.md, "Latency": the p90
-  // of the time outside DAT fell from ~5 to ~3.4 ms). Memory freed stays with the process. Needs
+  // buffers are warm pages instead of fresh ones to fault in (docs/engine.md, "Latency": a lower
+  // p90 outside DAT in most runs, not in all). Memory freed stays with the process. Needs
   // CAP_IPC_LOCK or a large RLIMIT_MEMLOCK (a refusal is logged and the engine runs on).
   bool lock_memory = false;
   // Operator presence: a console that announces itself (superion-console's heartbeat) and engaged
