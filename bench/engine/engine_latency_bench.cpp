@@ -183,7 +183,10 @@ int main(int argc, char** argv) {
         if (!command_at.emplace(stamp, std::make_pair(s.info.source_timestamp_ns, s.info.receive_timestamp_ns)).second) ++ticks;
       }
     }
-    for (const auto& s : take_all(track)) modes[transport::to_ns(s.data.header.stamp)] = s.data.mode;
+    for (const auto& s : take_all(track)) {
+      modes[transport::to_ns(s.data.header.stamp)] = s.data.mode;
+      dat_ms[transport::to_ns(s.data.header.stamp)] = s.data.processing_time_ms;
+    }
     std::vector<double> latency_ms, received_ms, dat, outside_dat;
     std::size_t frames = 0, tracked = 0;
     for (const auto& [stamp, mode] : modes) {

@@ -194,6 +194,7 @@ TrackFrame TargetTracker::step(const cv::Mat& frame, TrackFrame result) {
       return result;
     }
     state_ = State::searching;  // lost: search at once, on this same frame
+    pending_frame_->redetect = false;  // that search is this frame's detection
     append_note(result, "lost: " + *cause);
   }
 

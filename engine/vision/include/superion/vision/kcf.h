@@ -41,7 +41,7 @@ struct ScaleFilterConfig {
 // Gaussian-kernel KCF 0.3 lost accuracy, 0.4-0.5 did better on both sequences: docs/vision.md).
 struct ColorHistogramConfig {
   bool enabled = true;
-  int bins = 32;                // per channel (bins^3 joint BGR bins; bins for a grey frame), [2, 64]
+  int bins = 32;                // per channel: bins^3 joint BGR bins (a grey frame is converted to BGR first), [2, 64]
   double merge_factor = 0.4;    // alpha, weight of the histogram score, [0, 1]; 0: the histogram has no effect
   double learning_rate = 0.04;  // histogram interpolation factor, (0, 1]
 

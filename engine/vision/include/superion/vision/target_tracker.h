@@ -10,7 +10,9 @@
 // estimate + loss checks), finish_frame() then lets the tracker learn from the frame and runs a
 // due periodic re-detection on it. A caller that acts on the box first (the engine publishes the
 // velocity command) calls finish_frame() after acting; one that does not need the split just calls
-// process(), which finishes the previous frame first (same results, same total work).
+// process(), which finishes the previous frame first (same results, same total work, provided the
+// previous frame's pixels are still there: the frame is kept by reference, so a caller that reads
+// every frame into one reused buffer calls finish_frame() before refilling it).
 #include <opencv2/core.hpp>
 
 #include <cstdint>
