@@ -6,3 +6,9 @@ if(SUPERION_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
   set(CMAKE_C_COMPILER_LAUNCHER ${CMAKE_COMMAND} -E env CCACHE_BASEDIR=${CMAKE_SOURCE_DIR} ${SUPERION_CCACHE})
   set(CMAKE_CXX_COMPILER_LAUNCHER ${CMAKE_COMMAND} -E env CCACHE_BASEDIR=${CMAKE_SOURCE_DIR} ${SUPERION_CCACHE})
 endif()
+# Builds with debug information (the sanitizer and fuzz builds) hash the working directory unless
+# its path is mapped out of the debug information: with the map, a clean clone in another folder
+# hits the same cache entries. Source paths in the debug information become relative to the checkout.
+if(SUPERION_CCACHE)
+  add_compile_options("-fdebug-prefix-map=${CMAKE_SOURCE_DIR}=.")
+endif()

@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
 # Installs the Debian packages superion needs. Idempotent: installs only what is missing.
 # Works as root, or through sudo for another user.
+#   scripts/setup.sh              what the build, the demo and the test suite need
+#   scripts/setup.sh --hardening  also clang and its sanitizer/libFuzzer runtime (scripts/fuzz.sh)
 set -euo pipefail
 
 packages=(
@@ -14,6 +16,9 @@ packages=(
   libcli11-dev libspdlog-dev libfmt-dev
   iproute2 tmux openssl
 )
+
+# The fuzzers need clang and libclang_rt.fuzzer (docs/hardening.md); llvm-symbolizer names frames.
+if [ "${1:-}" = --hardening ]; then packages+=(clang libclang-rt-14-dev llvm-14); fi
 
 # Node.js and npm run the independent bag reader test; machines of this kind usually have them.
 if ! command -v npm >/dev/null 2>&1; then packages+=(nodejs npm); fi

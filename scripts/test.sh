@@ -1,16 +1,15 @@
 #!/usr/bin/env bash
 # README command 2: install what is missing, build, and run the whole test suite.
 # Exits non-zero when any test fails.
-# With --hardening (or SUPERION_HARDENING=1) it then runs the hardening checks of docs/hardening.md:
-# every fuzz target for ${SUPERION_FUZZ_SECONDS:-60} s (scripts/fuzz.sh, build-fuzz/) and the whole
-# suite again under AddressSanitizer + UBSan (scripts/test-sanitizers.sh, build-asan/); each
-# part's time is printed at the end. CI (.ci/run) does not run them yet: the fuzzers' last full
-# run still found an open crash (docs/hardening.md, "State"), and a random find must not fail CI.
+# With --hardening (or SUPERION_HARDENING=1), as CI (.ci/run) runs it, it then runs the hardening
+# checks of docs/hardening.md: every fuzz target for ${SUPERION_FUZZ_SECONDS:-60} s (scripts/fuzz.sh,
+# build-fuzz/) and the whole suite again under AddressSanitizer + UBSan (scripts/test-sanitizers.sh,
+# build-asan/); each part's time is printed at the end.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 hardening=false
 if [ "${SUPERION_HARDENING:-}" = 1 ] || [ "${1:-}" = --hardening ]; then hardening=true; fi
-"$root/scripts/setup.sh"
+if $hardening; then "$root/scripts/setup.sh" --hardening; else "$root/scripts/setup.sh"; fi
 t0=$SECONDS
 "$root/scripts/build.sh" -DSUPERION_BUILD_TESTS=ON
 build=${SUPERION_BUILD_DIR:-$root/build}

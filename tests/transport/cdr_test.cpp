@@ -3,6 +3,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <bit>
 #include <chrono>
 
 #include "superion/transport/cdr.h"
@@ -109,6 +110,37 @@ TEST(Cdr, ADecodedSampleIsValidatedLikeAReceivedOne) {
   auto decoded = from_cdr<msg::Image>(bytes.value());
   ASSERT_FALSE(decoded);
   EXPECT_THAT(decoded.error(), HasSubstr("needs 18"));
+}
+
+
+// PoseStamped in XCDR2 big-endian: stamp, frame_id "", then 7 doubles, which XCDR2 aligns to 4.
+std::vector<std::uint8_t> xcdr2_be_pose(std::size_t payload_bytes) {
+  std::vector<std::uint8_t> out{0x00, 0x06, 0x00, 0x00};  // PLAIN_CDR2, big-endian
+  auto be32 = [&](std::uint32_t v) {
+    for (int s = 24; s >= 0; s -= 8) out.push_back(static_cast<std::uint8_t>(v >> s));
+  };
+  be32(7), be32(1), be32(1);  // sec, nanosec, frame_id length (its NUL only)
+  out.insert(out.end(), {0, 0, 0, 0});  // NUL + padding to 4
+  for (int i = 0; i < 7; ++i) {
+    const auto bits = std::bit_cast<std::uint64_t>(i == 6 ? 1.0 : 0.5 * i);
+    be32(static_cast<std::uint32_t>(bits >> 32)), be32(static_cast<std::uint32_t>(bits));
+  }
+  out.resize(4 + payload_bytes);
+  return out;
+}
+
+TEST(Cdr, AnXcdr2SampleWhoseLastDoubleRunsPastTheEndIsRejected) {
+  auto whole = from_cdr<msg::PoseStamped>(xcdr2_be_pose(72));
+  ASSERT_TRUE(whole) << whole.error();
+  EXPECT_EQ(whole.value().header.stamp.sec, 7);
+  EXPECT_DOUBLE_EQ(whole.value().pose.position.y, 0.5);
+  EXPECT_DOUBLE_EQ(whole.value().pose.orientation.w, 1.0);
+  // Cyclone's normalizer accepts this one (3 bytes short) and swaps past the end: refused here.
+  for (std::size_t n : {69U, 70U, 71U}) {
+    auto cut = from_cdr<msg::PoseStamped>(xcdr2_be_pose(n));
+    ASSERT_FALSE(cut) << n;
+    EXPECT_THAT(cut.error(), HasSubstr("runs past the end")) << n;
+  }
 }
 
 }  // namespace

@@ -22,6 +22,17 @@ struct SampleDeleter {
   }
 };
 
+// Room for the normalizer's overrun (at most one 8-byte member) and a fill that shows it.
+constexpr std::size_t kNormalizerGuard = 16;
+constexpr std::uint8_t kGuardFill = 0xA5;
+
+bool guard_intact(const std::vector<std::uint8_t>& payload, std::size_t size) {
+  for (std::size_t i = size; i < payload.size(); ++i) {
+    if (payload[i] != kGuardFill) return false;
+  }
+  return true;
+}
+
 }  // namespace
 
 template <class T>
@@ -46,13 +57,23 @@ Result<T> from_cdr(std::span<const std::uint8_t> cdr) {
   // Every wire type starts with a header (8 bytes of stamp at least); an empty payload would also
   // hand the normalizer a null buffer.
   if (size == 0) return R::error(std::string{"CDR: empty payload, not a valid "} + desc->m_typename);
-  // The normalizer works in place (byte swapping): on a copy.
-  std::vector<std::uint8_t> payload(cdr.begin() + 4, cdr.begin() + 4 + size);
+  // The normalizer works in place (byte swapping): on a copy, with a guard area after the payload.
+  // Cyclone DDS 0.10.2 accepts an XCDR2 sample whose last 8-byte member (aligned to 4) runs past
+  // the end and swaps it in place, up to 7 bytes beyond `size` (found by fuzzing, regression
+  // tests/fuzz/regressions/cdr/xcdr2-double-past-end): the guard takes those writes instead of the
+  // heap, and such a sample is refused.
+  std::vector<std::uint8_t> payload(std::size_t{size} + kNormalizerGuard, kGuardFill);
+  std::memcpy(payload.data(), cdr.data() + 4, size);
   const bool swap = little != (std::endian::native == std::endian::little);
   std::uint32_t off = 0;
-  if (dds_stream_normalize_data(reinterpret_cast<char*>(payload.data()), &off, size, swap, xcdr, desc->m_ops) ==
-      nullptr) {
+  const bool normalized = dds_stream_normalize_data(reinterpret_cast<char*>(payload.data()), &off, size, swap,
+                                                    xcdr, desc->m_ops) != nullptr;
+  if (!normalized) {
     return R::error(std::string{"CDR: not a valid "} + desc->m_typename + " (truncated or malformed)");
+  }
+  if (off > size || !guard_intact(payload, size)) {
+    return R::error(std::string{"CDR: "} + desc->m_typename + " runs past the end of its " + std::to_string(size) +
+                    "-byte payload");
   }
   std::unique_ptr<void, SampleDeleter> sample{std::calloc(1, desc->m_size), SampleDeleter{desc}};
   if (!sample) return R::error("CDR: out of memory");
