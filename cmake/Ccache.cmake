@@ -9,6 +9,7 @@ endif()
 # Builds with debug information (the sanitizer and fuzz builds) hash the working directory unless
 # its path is mapped out of the debug information: with the map, a clean clone in another folder
 # hits the same cache entries. Source paths in the debug information become relative to the checkout.
+# Release has no debug information: its flags (and cache entries) stay as they are.
 if(SUPERION_CCACHE)
-  add_compile_options("-fdebug-prefix-map=${CMAKE_SOURCE_DIR}=.")
+  add_compile_options("$<$<NOT:$<CONFIG:Release>>:-fdebug-prefix-map=${CMAKE_SOURCE_DIR}=.>")
 endif()
