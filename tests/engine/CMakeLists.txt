@@ -1,7 +1,7 @@
 # The engine: configuration (unit), its inputs in process (domains 100..104), and the whole system
 # on the simulated world (processes, domains 80..89).
 add_executable(superion_engine_tests engine_config_test.cpp engine_inputs_test.cpp engine_process_test.cpp
-               operator_guard_test.cpp)
+               operator_guard_test.cpp frame_pool_test.cpp)
 target_include_directories(superion_engine_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/support
                            ${PROJECT_SOURCE_DIR}/engine/runtime/src)
 target_link_libraries(superion_engine_tests PRIVATE superion::runtime superion::transport superion::bag superion::sim

@@ -248,6 +248,64 @@ TEST(PubSub, MalformedImageAloneGivesNothing) {
   EXPECT_THAT(reader.last_rejection(), HasSubstr("unknown encoding"));
 }
 
+// --- take_newest: only the newest sample is converted, into storage that stays -------------------
+TEST(PubSub, TakeNewestKeepsOnlyTheNewestAndReusesItsStorage) {
+  Participant participant(21, "pubsub_test");
+  Writer<msg::Image> writer(participant, topics::kAuvImage, Qos::reliable_stream());
+  Reader<msg::Image> reader(participant, topics::kAuvImage, Qos::reliable_stream());
+  ASSERT_TRUE(writer.wait_for_readers(1, 5000ms));
+
+  Sample<msg::Image> newest;
+  std::size_t dropped = 99;
+  EXPECT_FALSE(reader.take_newest(newest, &dropped));  // nothing yet
+  EXPECT_EQ(dropped, 0U);
+
+  for (std::uint8_t fill = 1; fill <= 3; ++fill) ASSERT_TRUE(writer.write(mono8_image(64, 48, fill)));
+  // Wait until all three are in the reader's cache (reliable, history of the default depth).
+  const auto deadline = Clock::now() + kTimeout;
+  bool got = false;
+  std::size_t dropped_total = 0;
+  std::uint8_t last_fill = 0;
+  while (last_fill != 3 && Clock::now() < deadline) {
+    if (!reader.wait(100ms)) continue;
+    if (reader.take_newest(newest, &dropped)) {
+      got = true;
+      dropped_total += dropped;
+      last_fill = newest.data.data.front();
+    }
+  }
+  ASSERT_TRUE(got);
+  EXPECT_EQ(newest.data, mono8_image(64, 48, 3));
+  EXPECT_GT(newest.info.source_timestamp_ns, 0);
+  EXPECT_LE(dropped_total, 2U);
+
+  // The next frame of the same size lands in the same buffer: nothing is allocated.
+  const std::uint8_t* storage = newest.data.data.data();
+  ASSERT_TRUE(writer.write(mono8_image(64, 48, 4)));
+  got = false;
+  while (!got && Clock::now() < deadline + kTimeout) {
+    if (reader.wait(100ms)) got = reader.take_newest(newest, &dropped);
+  }
+  ASSERT_TRUE(got);
+  EXPECT_EQ(newest.data.data.front(), 4);
+  EXPECT_EQ(newest.data.data.data(), storage);
+}
+
+TEST(PubSub, TakeNewestRejectsAMalformedNewestSample) {
+  Participant participant(22, "pubsub_test");
+  Writer<msg::Image> writer(participant, topics::kAuvImage, Qos::reliable_stream());
+  Reader<msg::Image> reader(participant, topics::kAuvImage, Qos::reliable_stream());
+  ASSERT_TRUE(writer.wait_for_readers(1, 5000ms));
+  msg::Image malformed = mono8_image(4, 3, 1);
+  malformed.data.resize(10);  // step x height needs 12
+  ASSERT_TRUE(writer.write(malformed));
+  ASSERT_TRUE(reader.wait(std::chrono::duration_cast<std::chrono::nanoseconds>(kTimeout)));
+  Sample<msg::Image> newest;
+  EXPECT_FALSE(reader.take_newest(newest));
+  EXPECT_EQ(reader.rejected_count(), 1U);
+  EXPECT_THAT(reader.last_rejection(), HasSubstr("needs"));
+}
+
 // --- WaitSet --------------------------------------------------------------------------------------
 TEST(PubSub, WaitSetWakesOnEitherReaderAndOnWake) {
   Participant participant(18, "pubsub_test");

@@ -57,7 +57,9 @@ TEST_P(TrackerTest, EstimateThenLearnIsUpdate) {
     // Every other frame the learning is left to the next estimate: it must not be lost.
     const Result<TrackerUpdate> half = split.estimate(frame(k));
     ASSERT_TRUE(whole.is_ok() && half.is_ok());
-    if (k % 2 == 0) ASSERT_TRUE(split.learn().is_ok());
+    if (k % 2 == 0) {
+      ASSERT_TRUE(split.learn().is_ok());
+    }
     EXPECT_FALSE(split.learning_pending() && k % 2 == 0);
     EXPECT_DOUBLE_EQ(whole.value().box.x, half.value().box.x) << "frame " << k;
     EXPECT_DOUBLE_EQ(whole.value().box.y, half.value().box.y) << "frame " << k;

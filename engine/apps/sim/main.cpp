@@ -10,6 +10,8 @@
 #include <pcl/point_types.h>
 #include <spdlog/spdlog.h>
 
+#include <malloc.h>
+
 #include <atomic>
 #include <chrono>
 #include <csignal>
@@ -227,6 +229,11 @@ void run_hrov(const Options& o, transport::Participant& p) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  // As a camera driver with its own buffers would: the frame's message and DDS's copy of it reuse
+  // memory that stays mapped instead of fresh pages (a 640x480 frame's first touch costs 2-4 ms of
+  // page faults here, which would count in the engine's frame -> command latency; docs/engine.md).
+  mallopt(M_MMAP_THRESHOLD, 64 << 20);
+  mallopt(M_TRIM_THRESHOLD, 512 << 20);
   CLI::App app{"superion-sim: the simulated AUV and H-ROV on the bus"};
   Options o;
   int domain = -1;

@@ -3,6 +3,7 @@
 #include <deque>
 
 #include "bag_sources.h"
+#include "frame_pool.h"
 #include "preview_publisher.h"
 #include "sensor_input.h"
 #include "superion/servo/ibvs_controller.h"
@@ -12,6 +13,11 @@
 
 namespace superion::runtime {
 namespace {
+
+// Decoded frames kept for reuse: the pool grows to what is held at once (the frame buffer,
+// frame_buffer_s of frames, plus the tracker's, the preview's and the one being decoded); this
+// bounds it (5 s at 100 Hz).
+constexpr std::size_t kFramePoolMax = 512;
 
 struct BufferedFrame {
   cv::Mat image;  // BGR
@@ -35,6 +41,9 @@ struct AuvPipeline::Impl {
   vision::TargetTracker tracker;
   servo::IbvsController ibvs;
   std::deque<BufferedFrame> frames;
+  transport::Sample<msg::Image> camera_sample;  // reused: its storage stays between frames
+  FramePool frame_pool{kFramePoolMax};
+  cv::Mat convert_scratch;
   std::optional<vision::TrackFrame> last_track;
   std::int64_t last_track_stamp_ns = 0;  // the frame's stamp: names it in messages and ROIs
   double last_track_time_s = 0;          // when it was taken, on this clock: the features' age for IBVS
@@ -166,13 +175,15 @@ struct AuvPipeline::Impl {
   }
 
   void on_message(const transport::Sample<msg::Image>& sample) {
-    auto bgr = image_to_bgr(sample.data);
-    if (!bgr) {
-      ctx.report_error("camera frame rejected: " + bgr.error());
+    cv::Mat& bgr = frame_pool.acquire(static_cast<int>(sample.data.height), static_cast<int>(sample.data.width), CV_8UC3);
+    const Status converted = image_to_bgr(sample.data, bgr, convert_scratch);
+    if (!converted) {
+      ctx.report_error("camera frame rejected: " + converted.message());
       return;
     }
     const std::int64_t stamp = to_ns(sample.data.header.stamp) != 0 ? to_ns(sample.data.header.stamp) : sample.info.source_timestamp_ns;
-    on_frame(bgr.value(), stamp);
+    on_frame(bgr, stamp);
+    frame_pool.replenish();  // after the command: the next frames find a buffer ready
   }
 
   // One IBVS step on the newest track. A tracked frame steps at once (control(frame stamp));
@@ -208,7 +219,6 @@ struct AuvPipeline::Impl {
   }
 
   void run() {
-    std::vector<transport::Sample<msg::Image>> images;
     std::vector<transport::Sample<msg::Range>> ranges;
     const auto period = std::chrono::duration<double>(1.0 / cfg.control_rate_hz);
     while (!ctx.stopping) {
@@ -223,10 +233,10 @@ struct AuvPipeline::Impl {
         }
       }
       if (camera) {
-        images.clear();
-        camera->take(images, 4);
-        // Only the newest frame is processed: a late frame is worth nothing to the servo loop.
-        if (!images.empty()) on_message(images.back());
+        // Only the newest frame is decoded and processed: a late frame is worth nothing to the
+        // servo loop.
+        const bool got = camera->take_newest(camera_sample);
+        if (got) on_message(camera_sample);
       } else if (camera_input) {
         if (auto f = camera_input->take()) on_frame(f->image, f->stamp_ns);
       }

@@ -140,26 +140,32 @@ class BagCloudSource final : public drivers::CloudSource {
 
 }  // namespace
 
-Result<cv::Mat> image_to_bgr(const msg::Image& image) {
-  auto mat = transport::from_image_msg(image);
-  if (!mat) return mat;
-  cv::Mat out;
+Status image_to_bgr(const msg::Image& image, cv::Mat& out, cv::Mat& scratch) {
   const std::string& e = image.encoding;
-  if (e == "bgr8" || e == "8UC3") return mat;
+  if (e == "bgr8" || e == "8UC3") return transport::from_image_msg(image, out);
+  if (Status s = transport::from_image_msg(image, scratch); !s) return s;
   if (e == "rgb8") {
-    cv::cvtColor(mat.value(), out, cv::COLOR_RGB2BGR);
+    cv::cvtColor(scratch, out, cv::COLOR_RGB2BGR);
   } else if (e == "bgra8" || e == "8UC4") {
-    cv::cvtColor(mat.value(), out, cv::COLOR_BGRA2BGR);
+    cv::cvtColor(scratch, out, cv::COLOR_BGRA2BGR);
   } else if (e == "rgba8") {
-    cv::cvtColor(mat.value(), out, cv::COLOR_RGBA2BGR);
+    cv::cvtColor(scratch, out, cv::COLOR_RGBA2BGR);
   } else if (e == "mono8" || e == "8UC1") {
-    cv::cvtColor(mat.value(), out, cv::COLOR_GRAY2BGR);
+    cv::cvtColor(scratch, out, cv::COLOR_GRAY2BGR);
   } else if (e == "mono16" || e == "16UC1") {
-    mat.value().convertTo(out, CV_8U, 1.0 / 257.0);
-    cv::cvtColor(out, out, cv::COLOR_GRAY2BGR);
+    cv::Mat grey;
+    scratch.convertTo(grey, CV_8U, 1.0 / 257.0);
+    cv::cvtColor(grey, out, cv::COLOR_GRAY2BGR);
   } else {
-    return Result<cv::Mat>::error("camera: encoding " + e + " is not a camera image");
+    return Status::error("camera: encoding " + e + " is not a camera image");
   }
+  return Status::ok();
+}
+
+Result<cv::Mat> image_to_bgr(const msg::Image& image) {
+  cv::Mat out;
+  cv::Mat scratch;
+  if (Status s = image_to_bgr(image, out, scratch); !s) return Result<cv::Mat>::error(s.message());
   return out;
 }
 

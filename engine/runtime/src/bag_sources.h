@@ -22,5 +22,8 @@ Result<std::unique_ptr<drivers::CloudSource>> open_bag_clouds(const std::filesys
 
 // The image message -> BGR 8-bit (the encodings a camera gives); an error for any other.
 Result<cv::Mat> image_to_bgr(const msg::Image& image);
+// The same into `out` (reused when it has the size already; nobody else may hold its buffer),
+// with `scratch` for the encodings that need a conversion.
+Status image_to_bgr(const msg::Image& image, cv::Mat& out, cv::Mat& scratch);
 
 }  // namespace superion::runtime

@@ -128,18 +128,24 @@ Result<msg::Image> to_image_msg(const cv::Mat& mat, const msg::Header& header,
   return image;
 }
 
-Result<cv::Mat> from_image_msg(const msg::Image& image) {
-  if (Status s = validate(image); !s) return Result<cv::Mat>::error("from_image_msg: " + s.message());
+Status from_image_msg(const msg::Image& image, cv::Mat& out) {
+  if (Status s = validate(image); !s) return Status::error("from_image_msg: " + s.message());
   const int type = cv_type_of(image.encoding);
   // An owning continuous copy, row by row: step may be any value >= a row (even one that is
   // not a multiple of the element size, which a cv::Mat header over the data would refuse).
-  cv::Mat out(static_cast<int>(image.height), static_cast<int>(image.width), type);
+  out.create(static_cast<int>(image.height), static_cast<int>(image.width), type);
   const std::size_t row_bytes = std::size_t{image.width} * out.elemSize();
   for (int r = 0; r < out.rows && row_bytes != 0; ++r) {
     const std::size_t offset = std::size_t{image.step} * static_cast<std::size_t>(r);
     std::memcpy(out.ptr(r), image.data.data() + offset, row_bytes);
   }
   if ((image.is_bigendian != 0) != kHostBigEndian) swap_bytes_in_place(out);
+  return Status::ok();
+}
+
+Result<cv::Mat> from_image_msg(const msg::Image& image) {
+  cv::Mat out;
+  if (Status s = from_image_msg(image, out); !s) return Result<cv::Mat>::error(s.message());
   return out;
 }
 

@@ -3,6 +3,7 @@
 #include <dds/dds.h>
 
 #include <chrono>
+#include <cstring>
 
 #include "superion/transport/errors.h"
 #include "superion/transport/reader.h"
@@ -46,6 +47,47 @@ template <class T>
 Reader<T>::Reader(Participant& participant, const std::string& topic_name, const Qos& qos)
     : ReaderBase(participant, topic_name, create_typed_topic(participant, topic_name, wire::Traits<T>::descriptor()),
                  qos) {}
+
+template <class T>
+Reader<T>::~Reader() {
+  if (newest_buffer_ != nullptr) {
+    dds_sample_free(newest_buffer_, wire::Traits<T>::descriptor(), DDS_FREE_ALL);
+  }
+}
+
+template <class T>
+bool Reader<T>::take_newest(Sample<T>& into, std::size_t* dropped) {
+  using C = typename wire::Traits<T>::C;
+  if (newest_buffer_ == nullptr) {
+    newest_buffer_ = dds_alloc(sizeof(C));
+    if (newest_buffer_ == nullptr) return false;
+    std::memset(newest_buffer_, 0, sizeof(C));  // empty sequences and strings
+  }
+  void* buffers[1] = {newest_buffer_};
+  dds_sample_info_t info{};
+  bool have = false;
+  std::size_t taken = 0;
+  SampleInfo newest{};
+  // One at a time into the same buffer: Cyclone reuses a sequence's buffer when it is large
+  // enough, so a steady stream allocates nothing; each take overwrites the older one.
+  for (std::size_t i = 0; i < 1024; ++i) {  // bounded: the reader's history is a few samples
+    const dds_return_t n = dds_take(reader_, buffers, &info, 1, 1);
+    if (n <= 0) break;
+    if (!info.valid_data) continue;
+    ++taken;
+    have = true;
+    newest = {info.source_timestamp, now_ns(), info.publication_handle};
+  }
+  if (dropped != nullptr) *dropped = taken > 0 ? taken - 1 : 0;
+  if (!have) return false;
+  wire::Traits<T>::from_wire(*static_cast<const C*>(newest_buffer_), into.data);
+  if (Status s = validate(into.data); !s) {
+    reject(s.message());
+    return false;
+  }
+  into.info = newest;
+  return true;
+}
 
 template <class T>
 std::size_t Reader<T>::take(std::vector<Sample<T>>& out, std::size_t max) {

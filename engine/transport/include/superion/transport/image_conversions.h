@@ -22,6 +22,9 @@ Result<msg::Image> to_image_msg(const cv::Mat& mat, const msg::Header& header,
 // Image -> cv::Mat (an owning, continuous copy in the message's own channel order, byte-swapped
 // to host order when is_bigendian says so).
 Result<cv::Mat> from_image_msg(const msg::Image& image);
+// The same into `out`, whose buffer is reused when it has the size and type already (cv::Mat::create:
+// a buffer shared with another cv::Mat is written through, so pass one nobody else holds).
+Status from_image_msg(const msg::Image& image, cv::Mat& out);
 
 // cv::Mat (8-bit, 1 or 3 channels, BGR) -> JPEG CompressedImage (format "jpeg").
 Result<msg::CompressedImage> to_compressed_msg(const cv::Mat& mat, const msg::Header& header,

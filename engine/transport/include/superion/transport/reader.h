@@ -78,9 +78,19 @@ template <class T>
 class Reader : public ReaderBase {
  public:
   Reader(Participant& participant, const std::string& topic_name, const Qos& qos);
+  ~Reader() override;
   // Appends up to max valid samples to out and returns how many it appended. Invalid samples
   // are counted in rejected_count() and skipped.
   std::size_t take(std::vector<Sample<T>>& out, std::size_t max = 32);
+  // For a stream of which only the newest sample matters (a camera): takes every sample available
+  // and converts only the newest into `into`. Nothing is allocated in the steady state: Cyclone
+  // deserializes into a buffer this reader keeps, and `into` keeps its storage (the same `into`
+  // each call). False when nothing came, or the newest failed validation (counted in
+  // rejected_count()). `dropped` (optional) gets how many older samples were taken unconverted.
+  bool take_newest(Sample<T>& into, std::size_t* dropped = nullptr);
+
+ private:
+  void* newest_buffer_ = nullptr;  // the wire type's C sample, kept for take_newest
 };
 
 // Waits on several readers at once, and can be woken from another thread (shutdown).
