@@ -7,6 +7,7 @@
 #include <opencv2/imgproc.hpp>
 #include <sys/wait.h>
 
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -347,6 +348,36 @@ TEST_F(EvalTrack, JsonHasCurvesConsistentWithTheScoresAndKeepsItsShape) {
   EXPECT_EQ(many.find("versus_baseline")->items().size(), 2u);
   for (const json::Value& run : many.find("runs")->items()) expect_curves_consistent(run);
   EXPECT_DOUBLE_EQ(many.find("runs")->items()[0].find("success_auc")->as_number(), one.find("success_auc")->as_number());
+}
+
+TEST_F(EvalTrack, BoxesAreWrittenInOtbLayoutOnePerFrame) {
+  const fs::path seq = make_sequence(work_, "synthetic");
+  const fs::path boxes = work_ / "boxes";
+  const Output o = run_eval("track --sequence " + seq.string() + " --tracker kcf,struck --boxes " + boxes.string(), work_);
+  ASSERT_EQ(o.exit_code, 0) << o.err;
+  for (const char* tracker : {"kcf", "struck"}) {
+    std::ifstream in(boxes / (std::string(tracker) + ".txt"));
+    ASSERT_TRUE(in) << tracker;
+    std::vector<std::array<double, 4>> rows;
+    std::string line;
+    while (std::getline(in, line)) {
+      std::array<double, 4> r{};
+      ASSERT_EQ(std::sscanf(line.c_str(), "%lf,%lf,%lf,%lf", &r[0], &r[1], &r[2], &r[3]), 4) << line;
+      rows.push_back(r);
+    }
+    ASSERT_EQ(rows.size(), 40u) << tracker;
+    // The first is the initial box as the ground truth gives it (1-based); the patch moves right.
+    EXPECT_NEAR(rows[0][0], 31.0, 1e-6);
+    EXPECT_NEAR(rows[0][1], 41.0, 1e-6);
+    EXPECT_NEAR(rows[0][2], 28.0, 1e-6);
+    EXPECT_NEAR(rows[0][3], 22.0, 1e-6);
+    EXPECT_GT(rows[39][0], rows[0][0] + 30.0) << tracker;
+  }
+  // A folder that cannot be made is an error with a message, not a silent skip.
+  std::ofstream(work_ / "file") << "x";
+  const Output bad = run_eval("track --sequence " + seq.string() + " --tracker kcf --boxes " + (work_ / "file" / "sub").string(), work_);
+  EXPECT_NE(bad.exit_code, 0);
+  EXPECT_FALSE(bad.err.empty());
 }
 
 TEST_F(EvalTrack, TreAndSreRunCountsAndTreFirstRunIsThePlainRun) {

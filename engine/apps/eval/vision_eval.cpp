@@ -157,6 +157,7 @@ struct TrackArgs {
   bool tre = false;
   bool sre = false;
   std::string degrade;
+  std::string boxes_dir;  // write each tracker's boxes (OTB format) here
 };
 
 // What the evaluation drives: the first frame and the operator's ROI, then one frame at a time.
@@ -311,6 +312,7 @@ struct TrackRun {
   int lost_frames = 0;
   std::vector<double> success_curve;    // thresholds 0, 0.05, ..., 1; its mean is success_auc
   std::vector<double> precision_curve;  // 0, 1, ..., 50 px; element 20 is precision_20px
+  std::vector<std::optional<cv::Rect2d>> boxes;  // per frame from start_frame, 0-based; nullopt: none
 };
 
 // One run: the tracker starts on frame `start` with `init` and runs to the end of the scored frames.
@@ -343,6 +345,7 @@ TrackRun run_tracker(const Sequence& seq, const std::string& name, std::size_t s
     }
     time_ms += ms_since(start_time);
     cpu_ms += thread_cpu_ms() - cpu_start;
+    run.boxes.push_back(box);
     if (!seq.truth[i]) continue;  // target absent: not scored
     ious.push_back(box ? vision::iou(*box, *seq.truth[i]) : 0.0);
     errors.push_back(box ? vision::center_error_px(*box, *seq.truth[i]) : std::numeric_limits<double>::infinity());
@@ -488,6 +491,23 @@ void run_track(const TrackArgs& args) {
   for (const std::string& name : names) {
     results.push_back(TrackerResult{run_tracker(seq, name), std::nullopt, std::nullopt});
     runs.push_back(results.back().run);
+  }
+  if (!args.boxes_dir.empty()) {
+    std::filesystem::create_directories(args.boxes_dir);
+    for (const TrackRun& r : runs) {
+      // OTB's layout: one x,y,w,h per frame, 1-based pixels; a frame without a box is 0,0,0,0.
+      const auto path = std::filesystem::path(args.boxes_dir) / (r.tracker + ".txt");
+      std::ofstream out(path);
+      for (const auto& b : r.boxes) {
+        if (b) {
+          out << std::fixed << std::setprecision(2) << b->x + 1.0 << ',' << b->y + 1.0 << ',' << b->width << ','
+              << b->height << '\n';
+        } else {
+          out << "0,0,0,0\n";
+        }
+      }
+      if (!out) fail("cannot write " + path.string());
+    }
   }
   // The robustness runs after every plain run, so that the plain runs' timings are alike.
   for (TrackerResult& r : results) {
@@ -822,6 +842,8 @@ void add_vision_commands(CLI::App& app) {
   track->add_option("--degrade", track_args->degrade,
                     "track a degraded copy made in memory: noise, blur, dark, jpeg, half (comma-separate to chain)");
   track->add_option("--baseline", track_args->baseline, "tracker the others are compared with (several trackers)");
+  track->add_option("--boxes", track_args->boxes_dir,
+                    "write each tracker's boxes of the plain run to DIR/<tracker>.txt (OTB format, 1-based x,y,w,h)");
   track->add_option("--max-frames", track_args->max_frames, "score at most N frames (0 = all)")->check(CLI::NonNegativeNumber);
   track->add_option("--threads", track_args->threads, "OpenCV threads (1 = one core)")->check(CLI::PositiveNumber);
   track->add_flag("--keep-freed-memory", track_args->keep_freed_memory,
