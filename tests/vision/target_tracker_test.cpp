@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <opencv2/imgproc.hpp>
+#include <thread>
 
 #include "superion/vision/track_metrics.h"
 #include "synthetic_scene.h"
@@ -127,6 +128,77 @@ TEST(Dat, PeriodicRedetectionRunsAfterTheFramesResult) {
   EXPECT_FALSE(dat.frame_pending());
   EXPECT_FALSE(dat.finish_frame().detection_ran);  // nothing left to do
   EXPECT_EQ(dat.process(scene.frame({104, 80})).mode, TrackMode::track);
+}
+
+TEST(Dat, AHandedOutRedetectionRunsOnAnotherThreadAndGivesTheInlineResult) {
+  const Scene scene;
+  TargetTrackerConfig inline_config;
+  inline_config.redetect_interval_frames = 3;
+  TargetTrackerConfig handed_config = inline_config;
+  handed_config.hand_out_redetections = true;
+  TargetTracker inline_dat(inline_config), handed_dat(handed_config);
+  ASSERT_TRUE(inline_dat.start(scene.frame({100, 80}), Scene::box({100, 80})).is_ok());
+  ASSERT_TRUE(handed_dat.start(scene.frame({100, 80}), Scene::box({100, 80})).is_ok());
+  int jobs = 0;
+  for (int k = 1; k <= 7; ++k) {
+    const cv::Mat frame = scene.frame({100 + k, 80});
+    const TrackFrame a = inline_dat.process(frame);
+    const TrackFrame b = handed_dat.process(frame);
+    EXPECT_EQ(a.mode, b.mode) << k;
+    EXPECT_DOUBLE_EQ(a.box.x, b.box.x) << k;
+    EXPECT_DOUBLE_EQ(a.box.y, b.box.y) << k;
+    const FrameFollowUp inline_after = inline_dat.finish_frame();
+    const FrameFollowUp handed_after = handed_dat.finish_frame();
+    EXPECT_FALSE(handed_after.detection_ran);  // not run by finish_frame
+    std::optional<RedetectionJob> job = handed_dat.take_redetection();
+    ASSERT_EQ(job.has_value(), inline_after.detection_ran) << k;
+    if (!job) continue;
+    ++jobs;
+    EXPECT_FALSE(handed_dat.take_redetection().has_value());  // handed out once
+    Result<DetectionResult> detection = Result<DetectionResult>::error("not run");
+    std::thread worker([&] { detection = job->run(); });
+    worker.join();
+    const FrameFollowUp applied = handed_dat.finish_redetection(*job, detection);
+    EXPECT_TRUE(applied.detection_ran);
+    EXPECT_EQ(applied.corrected, inline_after.corrected) << applied.note;
+    EXPECT_EQ(applied.inliers, inline_after.inliers);
+  }
+  EXPECT_EQ(jobs, 2);  // frames 3 and 6
+}
+
+TEST(Dat, AHandedOutRedetectionOfAReplacedModelIsDropped) {
+  const Scene scene;
+  TargetTrackerConfig c;
+  c.redetect_interval_frames = 2;
+  c.hand_out_redetections = true;
+  TargetTracker dat(c);
+  ASSERT_TRUE(dat.start(scene.frame({100, 80}), Scene::box({100, 80})).is_ok());
+  std::optional<RedetectionJob> job;
+  for (int k = 1; k <= 2 && !job; ++k) {
+    EXPECT_EQ(dat.process(scene.frame({100 + k, 80})).mode, TrackMode::track);
+    dat.finish_frame();
+    job = dat.take_redetection();
+  }
+  ASSERT_TRUE(job.has_value());
+  // The appearance is refreshed while the job runs: its detector is the old model's, kept alive by
+  // the job; its result no longer applies.
+  ASSERT_TRUE(dat.update_model(scene.frame({102, 80}), Scene::box({102, 80})).is_ok());
+  const Result<DetectionResult> detection = job->run();
+  ASSERT_TRUE(detection.is_ok());
+  const FrameFollowUp dropped = dat.finish_redetection(*job, detection);
+  EXPECT_FALSE(dropped.detection_ran);
+  EXPECT_FALSE(dropped.corrected);
+  EXPECT_NE(dropped.note.find("dropped"), std::string::npos) << dropped.note;
+  // The next due re-detection is handed out again, on the new model.
+  std::optional<RedetectionJob> next;
+  for (int k = 3; k <= 6 && !next; ++k) {
+    EXPECT_EQ(dat.process(scene.frame({100 + k, 80})).mode, TrackMode::track);
+    dat.finish_frame();
+    next = dat.take_redetection();
+  }
+  ASSERT_TRUE(next.has_value());
+  const FrameFollowUp applied = dat.finish_redetection(*next, next->run());
+  EXPECT_TRUE(applied.detection_ran) << applied.note;
 }
 
 TEST(Dat, WithoutFinishFrameTheNextFrameFinishesThePreviousOne) {

@@ -2,6 +2,7 @@
 
 #include <deque>
 
+#include "background_worker.h"
 #include "bag_sources.h"
 #include "frame_pool.h"
 #include "preview_publisher.h"
@@ -18,6 +19,14 @@ namespace {
 // frame_buffer_s of frames, plus the tracker's, the preview's and the one being decoded); this
 // bounds it (5 s at 100 Hz).
 constexpr std::size_t kFramePoolMax = 512;
+
+// DAT's periodic re-detections run on a background thread (BackgroundWorker), not on the frame's.
+vision::TargetTrackerConfig with_handed_out_redetections(vision::TargetTrackerConfig c) {
+  c.hand_out_redetections = true;
+  return c;
+}
+
+using RedetectionWorker = BackgroundWorker<vision::RedetectionJob, Result<vision::DetectionResult>>;
 
 struct BufferedFrame {
   cv::Mat image;  // BGR
@@ -53,6 +62,8 @@ struct AuvPipeline::Impl {
   double last_control_s = -1e18;
   RateMeter frame_meter, control_meter;
   std::mutex velocity_mutex;
+  // Last: stopped (joined) before anything its jobs or its wake-up use is destroyed.
+  RedetectionWorker redetection{[](const vision::RedetectionJob& job) { return job.run(); }, [this] { waitset.wake(); }};
 
   explicit Impl(EngineContext& c)
       : ctx(c),
@@ -64,7 +75,7 @@ struct AuvPipeline::Impl {
         ibvs_writer(c.participant, transport::topics::kAuvIbvsState, transport::Qos::state()),
         vehicle(c.participant, cfg),
         preview(c, cfg),
-        tracker(cfg.dat),
+        tracker(with_handed_out_redetections(cfg.dat)),
         ibvs(cfg.ibvs) {
     if (cfg.camera.source == "dds") {
       camera = std::make_unique<transport::Reader<msg::Image>>(c.participant, cfg.camera.topic, transport::Qos::sensor(2));
@@ -170,6 +181,12 @@ struct AuvPipeline::Impl {
       // command and the states are out.
       const vision::FrameFollowUp follow_up = tracker.finish_frame();
       if (!follow_up.note.empty()) spdlog::debug("DAT: {}", follow_up.note);
+      if (std::optional<vision::RedetectionJob> job = tracker.take_redetection()) {
+        const vision::RedetectionJob kept = *job;  // a header and a shared pointer: cheap
+        if (!redetection.post(std::move(*job))) {
+          tracker.finish_redetection(kept, Result<vision::DetectionResult>::error("the worker is busy"));
+        }
+      }
     }
     preview.offer(bgr, stamp);
   }
@@ -224,6 +241,10 @@ struct AuvPipeline::Impl {
     while (!ctx.stopping) {
       waitset.wait(std::chrono::duration_cast<std::chrono::nanoseconds>(period));
       handle_commands();
+      if (auto done = redetection.collect()) {
+        const vision::FrameFollowUp follow_up = tracker.finish_redetection(done->first, done->second);
+        if (!follow_up.note.empty()) spdlog::debug("DAT: {}", follow_up.note);
+      }
       ranges.clear();
       altitude.take(ranges);
       for (const auto& r : ranges) {

@@ -88,6 +88,9 @@ void TargetTracker::reset() {
   pending_frame_.reset();
   model_.reset();
   detector_.reset();
+  job_detector_.reset();  // a running job keeps its own reference
+  ready_job_.reset();
+  ++generation_;
   tracker_->reset();
   state_ = State::idle;
   frame_size_ = {};
@@ -111,10 +114,18 @@ Result<TrackFrame> TargetTracker::start(const cv::Mat& frame, const cv::Rect2d& 
     append_note(result, "textureless ROI (" + std::to_string(model.value().quality.keypoints) + " SIFT keypoints, " +
                             std::to_string(config_.model.min_keypoints) + " needed): tracking only, no re-detection");
   }
+  std::shared_ptr<Detector> job_detector;
+  if (config_.hand_out_redetections && model.value().quality.textured) {
+    job_detector = std::make_shared<Detector>(config_.detector);
+    if (Status s = job_detector->set_model(model.value()); !s) return s;
+  }
   pending_frame_.reset();  // the old target's learning and re-detection no longer apply
+  ready_job_.reset();
+  ++generation_;
   model_ = std::make_unique<TargetModel>(std::move(model.value()));
   tracker_ = std::move(tracker);
   detector_ = std::move(detector);
+  job_detector_ = std::move(job_detector);
   state_ = State::tracking;
   frame_size_ = model_->image_size;
   frames_since_detection_ = 0;
@@ -271,20 +282,56 @@ FrameFollowUp TargetTracker::finish_frame() {
   }
   // Only while still tracking: a track lost on that frame has searched already.
   if (pending.redetect && state_ == State::tracking && detector_.has_model()) {
-    out.detection_ran = true;
-    const Result<DetectionResult> detection = detector_.detect(pending.frame);
-    if (!detection) {
-      out.note = "periodic re-detection: " + detection.error();
-    } else if (!detection.value().found) {
-      out.inliers = detection.value().inliers;
-      out.note = "periodic re-detection did not find the target (" + detection.value().reason + "); the tracker carries on";
+    if (config_.hand_out_redetections) {
+      if (job_detector_ && !job_out_) {
+        RedetectionJob job;
+        job.frame_ = pending.frame;
+        job.detector_ = job_detector_;
+        job.generation_ = generation_;
+        ready_job_ = std::move(job);
+      }
     } else {
-      TrackFrame adopted;
-      out.corrected = adopt_detection(pending.frame, detection.value(), adopted);
-      out.inliers = detection.value().inliers;
-      out.note = out.corrected ? "periodic re-detection: tracker restarted at the detected box"
-                               : "periodic re-detection found the target, but " + adopted.note;
+      apply_redetection(pending.frame, detector_.detect(pending.frame), out);
     }
+  }
+  out.processing_time_ms = elapsed_ms(start);
+  return out;
+}
+
+void TargetTracker::apply_redetection(const cv::Mat& frame, const Result<DetectionResult>& detection,
+                                      FrameFollowUp& out) {
+  out.detection_ran = true;
+  if (!detection) {
+    out.note = "periodic re-detection: " + detection.error();
+  } else if (!detection.value().found) {
+    out.inliers = detection.value().inliers;
+    out.note = "periodic re-detection did not find the target (" + detection.value().reason + "); the tracker carries on";
+  } else {
+    TrackFrame adopted;
+    out.corrected = adopt_detection(frame, detection.value(), adopted);
+    out.inliers = detection.value().inliers;
+    out.note = out.corrected ? "periodic re-detection: tracker restarted at the detected box"
+                             : "periodic re-detection found the target, but " + adopted.note;
+  }
+}
+
+std::optional<RedetectionJob> TargetTracker::take_redetection() {
+  std::optional<RedetectionJob> job = std::move(ready_job_);
+  ready_job_.reset();
+  if (job) job_out_ = true;
+  return job;
+}
+
+FrameFollowUp TargetTracker::finish_redetection(const RedetectionJob& job, const Result<DetectionResult>& detection) {
+  const Clock::time_point start = Clock::now();
+  job_out_ = false;
+  FrameFollowUp out;
+  if (job.generation_ != generation_) {
+    out.note = "periodic re-detection dropped: the target or its model changed while it ran";
+  } else if (state_ != State::tracking) {
+    out.note = "periodic re-detection dropped: the track was lost while it ran (the search has its own detection)";
+  } else {
+    apply_redetection(job.frame_, detection, out);
   }
   out.processing_time_ms = elapsed_ms(start);
   return out;
@@ -336,7 +383,16 @@ Status TargetTracker::update_model(const cv::Mat& frame, const cv::Rect2d& roi) 
   if (model.value().quality.textured) {
     Detector detector(config_.detector);
     if (Status s = detector.set_model(model.value()); !s) return s;
+    std::shared_ptr<Detector> job_detector;
+    if (config_.hand_out_redetections) {
+      // A new one: a job running on the old one keeps it until it ends.
+      job_detector = std::make_shared<Detector>(config_.detector);
+      if (Status s = job_detector->set_model(model.value()); !s) return s;
+    }
     detector_ = std::move(detector);
+    job_detector_ = std::move(job_detector);
+    ready_job_.reset();
+    ++generation_;
   }
   model_ = std::make_unique<TargetModel>(std::move(model.value()));
   return Status::ok();

@@ -63,6 +63,12 @@ struct TargetTrackerConfig {
   // While searching, the tracker keeps running; when its box passes the loss checks again and the
   // detector has not found the target, tracking resumes from it.
   bool reacquire_by_tracker = true;
+  // A due periodic re-detection is not run by finish_frame() but handed out as a RedetectionJob
+  // (take_redetection()), for a caller with a thread to spare: it runs the job elsewhere and gives
+  // the result back with finish_redetection(). It takes a SIFT search of the whole frame (tens of
+  // ms at 640x480), which would otherwise delay the next frame. The tracker keeps a second
+  // detector with the same model for the jobs.
+  bool hand_out_redetections = false;
 
   // Throws std::invalid_argument naming the bad key ("dat.phog_loss_threshold", ...).
   void validate(std::string_view prefix = "dat") const;
@@ -96,6 +102,21 @@ struct FrameFollowUp {
   std::string note;            // the re-detection's outcome; empty when none ran
 };
 
+// A periodic re-detection handed out by the tracker (TargetTrackerConfig::hand_out_redetections).
+// run() may be called on any thread: it uses only the job's frame and a detector the job shares
+// with no other caller (the tracker builds a new one when its model changes meanwhile).
+class RedetectionJob {
+ public:
+  [[nodiscard]] Result<DetectionResult> run() const { return detector_->detect(frame_); }
+  [[nodiscard]] const cv::Mat& frame() const { return frame_; }
+
+ private:
+  friend class TargetTracker;
+  cv::Mat frame_;
+  std::shared_ptr<Detector> detector_;
+  std::uint64_t generation_ = 0;  // the tracker's model generation it was made for
+};
+
 class TargetTracker {
  public:
   explicit TargetTracker(TargetTrackerConfig config = {});  // validates: throws std::invalid_argument
@@ -120,6 +141,15 @@ class TargetTracker {
   FrameFollowUp finish_frame();
   [[nodiscard]] bool frame_pending() const { return pending_frame_.has_value(); }
 
+  // With hand_out_redetections: the re-detection finish_frame() left for the caller, if one is
+  // due. Until its result is given back, no other is handed out.
+  std::optional<RedetectionJob> take_redetection();
+  // The job's result: applied as finish_frame() would have on the job's frame (the tracker is
+  // restarted at the detected box when it was found and passes the checks), unless the target
+  // or its model changed since the job was made, or the track was lost meanwhile (then dropped,
+  // with a note).
+  FrameFollowUp finish_redetection(const RedetectionJob& job, const Result<DetectionResult>& detection);
+
   // Appearance update (servoing asks for it when the image error is small): the model is rebuilt
   // from `roi` on `frame`; the tracker keeps running. Refused (old model kept) when the new ROI is
   // unusable or textureless while the current model is textured.
@@ -137,6 +167,8 @@ class TargetTracker {
   TrackFrame step(const cv::Mat& frame, TrackFrame result);
   std::optional<std::string> loss_cause(const cv::Mat& frame, const TrackerUpdate& update, TrackFrame& result) const;
   bool adopt_detection(const cv::Mat& frame, const DetectionResult& detection, TrackFrame& result);
+  // A periodic re-detection's result on `frame` into `out` (restart the tracker when found).
+  void apply_redetection(const cv::Mat& frame, const Result<DetectionResult>& detection, FrameFollowUp& out);
   void update_confidence_mean(float confidence);
   [[nodiscard]] int phog_levels_for(const cv::Rect2d& box) const;  // pyramid levels the PHOG check uses
 
@@ -148,6 +180,10 @@ class TargetTracker {
   TargetTrackerConfig config_;
   std::unique_ptr<TargetModel> model_;
   Detector detector_;
+  std::shared_ptr<Detector> job_detector_;  // hand_out_redetections: the jobs' detector, same model
+  std::uint64_t generation_ = 0;            // changes with the target and its model
+  std::optional<RedetectionJob> ready_job_;  // made by finish_frame, not yet taken
+  bool job_out_ = false;                     // taken, result not yet given back
   std::unique_ptr<Tracker> tracker_;
   State state_ = State::idle;
   cv::Size frame_size_;
