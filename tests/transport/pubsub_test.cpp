@@ -92,6 +92,26 @@ msg::Image mono8_image(std::uint32_t width, std::uint32_t height, std::uint8_t f
   return image;
 }
 
+// A 4x3 mono8 image whose data is 2 bytes short of step x height (12): the reader must refuse it.
+msg::Image short_data_image() {
+  msg::Image image = mono8_image(4, 3, 1);
+  image.data.resize(10);
+  return image;
+}
+
+// A reliable image writer and reader in one participant of `domain`, matched.
+struct ImageLink {
+  explicit ImageLink(int domain)
+      : participant(domain, "pubsub_test"),
+        writer(participant, topics::kAuvImage, Qos::reliable_stream()),
+        reader(participant, topics::kAuvImage, Qos::reliable_stream()) {
+    EXPECT_TRUE(writer.wait_for_readers(1, 5000ms));
+  }
+  Participant participant;
+  Writer<msg::Image> writer;
+  Reader<msg::Image> reader;
+};
+
 // --- type names -----------------------------------------------------------------------------------
 TEST(TypeNames, AreTheRos2Names) {
   EXPECT_EQ(type_name<msg::Image>(), "sensor_msgs::msg::dds_::Image_");
@@ -213,14 +233,10 @@ TEST(PubSub, WaitOnAnEmptyTopicBlocksForTheTimeout) {
 
 // --- validation on the reader side ----------------------------------------------------------------
 TEST(PubSub, MalformedImageIsRejectedAndTheNextOneReceived) {
-  Participant participant(16, "pubsub_test");
-  Writer<msg::Image> writer(participant, topics::kAuvImage, Qos::reliable_stream());
-  Reader<msg::Image> reader(participant, topics::kAuvImage, Qos::reliable_stream());
-  ASSERT_TRUE(writer.wait_for_readers(1, 5000ms));
-
-  msg::Image malformed = mono8_image(4, 3, 1);
-  malformed.data.resize(10);  // step x height needs 12
-  ASSERT_TRUE(writer.write(malformed));  // the writer does not validate: the reader must
+  ImageLink link(16);
+  auto& writer = link.writer;
+  auto& reader = link.reader;
+  ASSERT_TRUE(writer.write(short_data_image()));  // the writer does not validate: the reader must
   const msg::Image valid = mono8_image(4, 3, 2);
   ASSERT_TRUE(writer.write(valid));
 
@@ -232,10 +248,9 @@ TEST(PubSub, MalformedImageIsRejectedAndTheNextOneReceived) {
 }
 
 TEST(PubSub, MalformedImageAloneGivesNothing) {
-  Participant participant(17, "pubsub_test");
-  Writer<msg::Image> writer(participant, topics::kAuvImage, Qos::reliable_stream());
-  Reader<msg::Image> reader(participant, topics::kAuvImage, Qos::reliable_stream());
-  ASSERT_TRUE(writer.wait_for_readers(1, 5000ms));
+  ImageLink link(17);
+  auto& writer = link.writer;
+  auto& reader = link.reader;
 
   msg::Image malformed = mono8_image(4, 3, 1);
   malformed.encoding = "yuv422";
@@ -250,10 +265,9 @@ TEST(PubSub, MalformedImageAloneGivesNothing) {
 
 // --- take_newest: only the newest sample is converted, into storage that stays -------------------
 TEST(PubSub, TakeNewestKeepsOnlyTheNewestAndReusesItsStorage) {
-  Participant participant(21, "pubsub_test");
-  Writer<msg::Image> writer(participant, topics::kAuvImage, Qos::reliable_stream());
-  Reader<msg::Image> reader(participant, topics::kAuvImage, Qos::reliable_stream());
-  ASSERT_TRUE(writer.wait_for_readers(1, 5000ms));
+  ImageLink link(21);
+  auto& writer = link.writer;
+  auto& reader = link.reader;
 
   Sample<msg::Image> newest;
   std::size_t dropped = 99;
@@ -292,13 +306,10 @@ TEST(PubSub, TakeNewestKeepsOnlyTheNewestAndReusesItsStorage) {
 }
 
 TEST(PubSub, TakeNewestRejectsAMalformedNewestSample) {
-  Participant participant(22, "pubsub_test");
-  Writer<msg::Image> writer(participant, topics::kAuvImage, Qos::reliable_stream());
-  Reader<msg::Image> reader(participant, topics::kAuvImage, Qos::reliable_stream());
-  ASSERT_TRUE(writer.wait_for_readers(1, 5000ms));
-  msg::Image malformed = mono8_image(4, 3, 1);
-  malformed.data.resize(10);  // step x height needs 12
-  ASSERT_TRUE(writer.write(malformed));
+  ImageLink link(22);
+  auto& writer = link.writer;
+  auto& reader = link.reader;
+  ASSERT_TRUE(writer.write(short_data_image()));
   ASSERT_TRUE(reader.wait(std::chrono::duration_cast<std::chrono::nanoseconds>(kTimeout)));
   Sample<msg::Image> newest;
   EXPECT_FALSE(reader.take_newest(newest));

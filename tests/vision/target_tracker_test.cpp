@@ -173,12 +173,17 @@ TEST(Dat, AHandedOutRedetectionOfAReplacedModelIsDropped) {
   c.hand_out_redetections = true;
   TargetTracker dat(c);
   ASSERT_TRUE(dat.start(scene.frame({100, 80}), Scene::box({100, 80})).is_ok());
-  std::optional<RedetectionJob> job;
-  for (int k = 1; k <= 2 && !job; ++k) {
-    EXPECT_EQ(dat.process(scene.frame({100 + k, 80})).mode, TrackMode::track);
-    dat.finish_frame();
-    job = dat.take_redetection();
-  }
+  // Tracks frames first..last (the target moving right) until a re-detection is handed out.
+  const auto track_until_job = [&](int first, int last) {
+    std::optional<RedetectionJob> job;
+    for (int k = first; k <= last && !job; ++k) {
+      EXPECT_EQ(dat.process(scene.frame({100 + k, 80})).mode, TrackMode::track);
+      dat.finish_frame();
+      job = dat.take_redetection();
+    }
+    return job;
+  };
+  const std::optional<RedetectionJob> job = track_until_job(1, 2);
   ASSERT_TRUE(job.has_value());
   // The appearance is refreshed while the job runs: its detector is the old model's, kept alive by
   // the job; its result no longer applies.
@@ -190,12 +195,7 @@ TEST(Dat, AHandedOutRedetectionOfAReplacedModelIsDropped) {
   EXPECT_FALSE(dropped.corrected);
   EXPECT_NE(dropped.note.find("dropped"), std::string::npos) << dropped.note;
   // The next due re-detection is handed out again, on the new model.
-  std::optional<RedetectionJob> next;
-  for (int k = 3; k <= 6 && !next; ++k) {
-    EXPECT_EQ(dat.process(scene.frame({100 + k, 80})).mode, TrackMode::track);
-    dat.finish_frame();
-    next = dat.take_redetection();
-  }
+  const std::optional<RedetectionJob> next = track_until_job(3, 6);
   ASSERT_TRUE(next.has_value());
   const FrameFollowUp applied = dat.finish_redetection(*next, next->run());
   EXPECT_TRUE(applied.detection_ran) << applied.note;
