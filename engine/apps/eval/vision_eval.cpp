@@ -198,7 +198,9 @@ class Dat final : public Method {
   }
   std::optional<cv::Rect2d> step(const cv::Mat& frame) override {
     const vision::TrackFrame result = dat_.process(frame);
-    if (result.mode == vision::TrackMode::detect) ++detections;
+    // Every run of the detector: a search after a loss, and a periodic re-detection (reported on
+    // the frame after the one it ran on, when process() finishes that frame).
+    if (result.detection_ran) ++detections;
     if (!result.has_target()) {
       ++lost_frames;
       return std::nullopt;
