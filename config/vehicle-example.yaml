@@ -20,7 +20,7 @@ auv:
   control_rate_hz: 10
   max_frame_age_s: 0.5
   preview: {rate_hz: 5, width_px: 320, jpeg_quality: 70}
-  dat: {tracker: opencv-kcf, phog_loss_threshold: 0.8}
+  dat: {tracker: kcf, phog_loss_threshold: 0.8}   # our KCF (HOG + Lab, scale, confidence): docs/vision.md
   ibvs:
     camera: {fx_px: 500, fy_px: 500, cx_px: 320, cy_px: 240, width_px: 640, height_px: 480}
     camera_mount: {translation_m: [0.6, 0.0, 0.2], rpy_deg: [0, 0, 90]}   # T_robot_camera
