@@ -64,6 +64,14 @@ TEST(Ply, MalformedFilesAreErrorsThatSayWhy) {
       {"ply\nformat binary_little_endian 1.0\nelement vertex 1000000\nproperty float x\nproperty float y\n"
        "property float z\nend_header\n\x01\x02",
        "ends early"},
+      // A list whose count is a float NaN, and a double coordinate beyond float's range (found by
+      // fuzzing: both were undefined casts).
+      {"ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nproperty float y\nproperty float z\n"
+       "element face 1\nproperty list float int vertex_indices\nend_header\n0 0 0\nnan 0 0 0\n",
+       "list in element 'face' #0 is malformed"},
+      {"ply\nformat ascii 1.0\nelement vertex 1\nproperty double x\nproperty double y\nproperty double z\n"
+       "end_header\n1e300 0 0\n",
+       "not a finite float"},
   };
   for (const auto& c : cases) {
     const auto r = parse_ply(c.text);

@@ -1,10 +1,12 @@
 #include "superion/recognition/ply_io.h"
 
 #include <cctype>
+#include <cmath>
 #include <cstdint>
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
+#include <limits>
 #include <sstream>
 
 namespace superion::recognition {
@@ -203,12 +205,18 @@ Result<Mesh> parse_ply(const std::string& bytes) {
                                        std::to_string(i));
           }
           for (int axis = 0; axis < 3; ++axis) {
-            if (is_vertex && xyz[axis] == static_cast<int>(k)) v[axis] = static_cast<float>(value);
+            if (!is_vertex || xyz[axis] != static_cast<int>(k)) continue;
+            // A double beyond float's range would make the cast undefined (and the model useless).
+            if (!(std::abs(value) <= double(std::numeric_limits<float>::max()))) {
+              return Result<Mesh>::error("PLY vertex #" + std::to_string(i) + " has a coordinate that is not a finite float");
+            }
+            v[axis] = static_cast<float>(value);
           }
           continue;
         }
         double count_value = 0.0;
-        if (!reader.read(p.count_type, count_value) || count_value < 0.0 || count_value > 1000.0) {
+        // Written so that NaN (a float count type) fails too: the cast below would be undefined.
+        if (!reader.read(p.count_type, count_value) || !(count_value >= 0.0 && count_value <= 1000.0)) {
           return Result<Mesh>::error("PLY list in element '" + e.name + "' #" + std::to_string(i) + " is malformed");
         }
         const auto count = static_cast<int>(count_value);
