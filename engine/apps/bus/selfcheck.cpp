@@ -25,8 +25,15 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
+// Reliable is checked as "every frame arrives": keep-all on both sides, so that a slow reader (an
+// instrumented build, a loaded machine) holds back the writer instead of losing the oldest frames
+// of a keep-last cache it has not taken yet (which reliable keep-last allows).
 transport::Qos stream_qos(const StreamOptions& o) {
-  return o.reliable ? transport::Qos::reliable_stream(o.depth) : transport::Qos::sensor(o.depth);
+  if (!o.reliable) return transport::Qos::sensor(o.depth);
+  transport::Qos q = transport::Qos::reliable_stream(o.depth);
+  q.history = transport::Qos::History::keep_all;
+  q.max_blocking_time = std::chrono::seconds(5);
+  return q;
 }
 
 std::int64_t wall_ns() { return transport::now_ns(); }
