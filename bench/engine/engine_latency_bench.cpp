@@ -17,6 +17,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -62,6 +63,30 @@ std::string json(const Stats& s) {
   const auto n = [](double v) { return std::isfinite(v) ? fmt::format("{:.2f}", v) : std::string{"null"}; };
   return fmt::format(R"({{"median": {}, "p90": {}, "p99": {}, "max": {}, "samples": {}}})", n(s.median), n(s.p90), n(s.p99),
                      n(s.max), s.samples);
+}
+
+// The machine's own speed during the run: this shared virtual machine has phases in which the
+// same computation takes 30 % longer, whatever our processes do (docs/engine.md, "Latency"). A
+// fixed computation over 2 MB (a frame's worth of memory, as a tracker step touches; about 1 ms,
+// 1 % of a core) every 100 ms, timed: its median, p99 and max say how fast the machine was
+// while the latency was measured.
+std::vector<double> probe_machine(const std::atomic<bool>& stop) {
+  std::vector<double> ms;
+  std::vector<float> v(std::size_t{1} << 19, 1.0F);
+  auto next = Clock::now();
+  volatile float sink = 0;
+  while (!stop) {
+    next += 100ms;
+    std::this_thread::sleep_until(next);
+    const auto t0 = Clock::now();
+    float s = 0;
+    for (int pass = 0; pass < 3; ++pass) {
+      for (float& x : v) x = x * 0.9999F + 0.5F, s += x;
+    }
+    sink = sink + s;
+    ms.push_back(std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
+  }
+  return ms;
 }
 
 template <class T>
@@ -162,12 +187,19 @@ int main(int argc, char** argv) {
     if (!(ack && ack->accepted)) throw std::runtime_error("the ROI was not accepted: " + (ack ? ack->reason : std::string{"no answer"}));
     msg::OperatorCommand engage;
     engage.kind = msg::CommandKind::engage_servo;
+    // Measured: the frames rendered from the engage on. Those before it were tracked while
+    // servoing was off, and the ROI's own frame gets its state from the watchdog's step after
+    // the ROI command (tens of ms after its stamp, not a frame -> command path).
+    const std::int64_t engage_sent_ns = transport::now_ns();
     if (auto a = send(engage); !(a && a->accepted)) throw std::runtime_error("servoing not engaged");
 
     std::map<std::int64_t, msg::TrackMode> modes;     // frame stamp -> DAT mode
     std::map<std::int64_t, float> dat_ms;             // frame stamp -> DAT processing time
     std::map<std::int64_t, std::pair<std::int64_t, std::int64_t>> command_at;  // frame stamp -> first IbvsState (written, received)
     std::size_t ticks = 0;
+    std::atomic<bool> stop_probe{false};
+    std::vector<double> probe_ms;
+    std::thread probe([&] { probe_ms = probe_machine(stop_probe); });
     const auto until = Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(duration_s));
     while (Clock::now() < until) {
       ibvs.wait(100ms);
@@ -183,13 +215,20 @@ int main(int argc, char** argv) {
         if (!command_at.emplace(stamp, std::make_pair(s.info.source_timestamp_ns, s.info.receive_timestamp_ns)).second) ++ticks;
       }
     }
+    stop_probe = true;
+    probe.join();
     for (const auto& s : take_all(track)) {
       modes[transport::to_ns(s.data.header.stamp)] = s.data.mode;
       dat_ms[transport::to_ns(s.data.header.stamp)] = s.data.processing_time_ms;
     }
     std::vector<double> latency_ms, received_ms, dat, outside_dat;
     std::size_t frames = 0, tracked = 0;
+    std::size_t before_engage = 0;
     for (const auto& [stamp, mode] : modes) {
+      if (stamp < engage_sent_ns) {
+        ++before_engage;
+        continue;
+      }
       ++frames;
       if (mode != msg::TrackMode::track) continue;
       ++tracked;
@@ -204,9 +243,9 @@ int main(int argc, char** argv) {
     std::cout << fmt::format(
                      R"({{"tracker": "{}", "redetect_interval_frames": {}, "realtime_priority": {}, "lock_memory": {}, "camera_rate_hz": {}, "image": "640x480", "frames": {}, "tracked_frames": {}, )"
                      R"("tracked_frames_with_command": {}, "frame_to_command_ms": {}, "frame_to_command_received_ms": {}, "dat_processing_ms": {}, )"
-                     R"("outside_dat_ms": {}, "repeat_steps": {}}})",
+                     R"("outside_dat_ms": {}, "repeat_steps": {}, "frames_before_engage_not_measured": {}, "machine_probe_ms": {}}})",
                      tracker, redetect_interval, realtime_priority, lock_memory, camera_rate, frames, tracked, latency_ms.size(), json(stats_of(latency_ms)),
-                     json(stats_of(received_ms)), json(stats_of(dat)), json(stats_of(outside_dat)), ticks)
+                     json(stats_of(received_ms)), json(stats_of(dat)), json(stats_of(outside_dat)), ticks, before_engage, json(stats_of(probe_ms)))
               << std::endl;
     std::filesystem::remove_all(work);
     return latency_ms.empty() ? 1 : 0;
