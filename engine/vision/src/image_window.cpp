@@ -5,8 +5,92 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
+#include <vector>
 
 namespace superion::vision::detail {
+
+namespace {
+
+// One axis of area averaging (OpenCV's INTER_AREA): output pixel d covers [d s, (d + 1) s) of the
+// window's pixels, s = window / out; each window pixel weighs its overlap. A window pixel is
+// frame pixel clamp(origin + i, 0, frame - 1) (the replicated border), so the taps name frame
+// pixels and the border is never built.
+struct AreaTaps {
+  std::vector<int> first;      // per output pixel: its first tap in `index` / `weight`
+  std::vector<int> index;      // frame pixel
+  std::vector<float> weight;
+};
+
+AreaTaps area_taps(int origin, int window, int out, int frame) {
+  AreaTaps t;
+  t.first.reserve(std::size_t(out) + 1);
+  const double scale = double(window) / out;
+  const auto add = [&](int i, double w) {
+    const int f = std::clamp(origin + i, 0, frame - 1);
+    if (int(t.index.size()) > t.first.back() && t.index.back() == f) {
+      t.weight.back() += float(w);  // the border: one frame pixel, many window pixels
+    } else {
+      t.index.push_back(f);
+      t.weight.push_back(float(w));
+    }
+  };
+  for (int d = 0; d < out; ++d) {
+    t.first.push_back(int(t.index.size()));
+    const double from = d * scale, to = std::min(from + scale, double(window));
+    const double cell = to - from;
+    const int i0 = int(std::ceil(from)), i1 = int(std::floor(to));
+    if (i0 - from > 1e-3) add(i0 - 1, (i0 - from) / cell);
+    for (int i = i0; i < i1; ++i) add(i, 1.0 / cell);
+    if (to - i1 > 1e-3 && i1 < window) add(i1, (to - i1) / cell);
+  }
+  t.first.push_back(int(t.index.size()));
+  return t;
+}
+
+// Area averaging of the window (x0, y0, width, height) of an 8-bit frame to out_size, reading
+// only frame pixels: the cost follows the part of the window inside the frame and the output,
+// not the window. Down the columns first (contiguous, vectorised), then across.
+template <int Channels>
+void area_resample(const cv::Mat& frame, const AreaTaps& tx, const AreaTaps& ty, cv::Mat& out) {
+  const int c0 = *std::min_element(tx.index.begin(), tx.index.end());
+  const int c1 = *std::max_element(tx.index.begin(), tx.index.end());
+  const int span = (c1 - c0 + 1) * Channels;
+  thread_local std::vector<float> down;
+  down.resize(std::size_t(span));
+  for (int d = 0; d < out.rows; ++d) {
+    std::fill(down.begin(), down.end(), 0.0F);
+    float* acc = down.data();
+    for (int k = ty.first[std::size_t(d)]; k < ty.first[std::size_t(d) + 1]; ++k) {
+      const std::uint8_t* src = frame.ptr<std::uint8_t>(ty.index[std::size_t(k)]) + std::ptrdiff_t(c0) * Channels;
+      const float w = ty.weight[std::size_t(k)];
+      for (int i = 0; i < span; ++i) acc[i] += w * float(src[i]);
+    }
+    std::uint8_t* o = out.ptr<std::uint8_t>(d);
+    for (int x = 0; x < out.cols; ++x) {
+      float sum[Channels] = {};
+      for (int k = tx.first[std::size_t(x)]; k < tx.first[std::size_t(x) + 1]; ++k) {
+        const float* p = acc + std::ptrdiff_t(tx.index[std::size_t(k)] - c0) * Channels;
+        const float w = tx.weight[std::size_t(k)];
+        for (int c = 0; c < Channels; ++c) sum[c] += w * p[c];
+      }
+      for (int c = 0; c < Channels; ++c) o[x * Channels + c] = cv::saturate_cast<std::uint8_t>(sum[c]);
+    }
+  }
+}
+
+void area_resample(const cv::Mat& frame, int x0, int y0, int width, int height, const cv::Size& out_size, cv::Mat& out) {
+  const AreaTaps tx = area_taps(x0, width, out_size.width, frame.cols);
+  const AreaTaps ty = area_taps(y0, height, out_size.height, frame.rows);
+  out.create(out_size, frame.type());
+  switch (frame.channels()) {
+    case 1: area_resample<1>(frame, tx, ty, out); break;
+    case 3: area_resample<3>(frame, tx, ty, out); break;
+    default: area_resample<4>(frame, tx, ty, out); break;
+  }
+}
+
+}  // namespace
 
 ImageWindow sample_window(const cv::Mat& frame, const cv::Point2d& centre, const cv::Size2d& size,
                           const cv::Size& out_size) {
@@ -19,7 +103,18 @@ ImageWindow sample_window(const cv::Mat& frame, const cv::Point2d& centre, const
   const int y0 = int(std::lround(centre.y - 0.5 * (height - 1)));
   const cv::Rect wanted{x0, y0, width, height};
   const cv::Rect inside = wanted & cv::Rect{0, 0, frame.cols, frame.rows};
-
+  ImageWindow out;
+  out.centre = {x0 + 0.5 * (width - 1), y0 + 0.5 * (height - 1)};
+  out.size = {double(width), double(height)};
+  // Area averaging only when shrinking by 2 or more (below 2x bilinear's aliasing is small). It
+  // reads the frame's pixels in place, the replicated border included, without building the
+  // window: for the engine's simulated target (a 326x482 window to 108x160) 0.2 ms, where the
+  // bordered copy and OpenCV's general INTER_AREA took 0.5-1.0 ms (docs/engine.md, "Latency").
+  const bool shrinking = 2 * out_size.width <= width && 2 * out_size.height <= height;
+  if (shrinking && inside.area() > 0 && frame.depth() == CV_8U && frame.channels() != 2 && frame.channels() <= 4) {
+    area_resample(frame, x0, y0, width, height, out_size, out.pixels);
+    return out;
+  }
   cv::Mat crop;
   if (inside == wanted) {
     crop = frame(wanted);
@@ -30,15 +125,9 @@ ImageWindow sample_window(const cv::Mat& frame, const cv::Point2d& centre, const
     const cv::Point nearest{std::clamp(x0, 0, frame.cols - 1), std::clamp(y0, 0, frame.rows - 1)};
     cv::resize(frame(cv::Rect{nearest, cv::Size{1, 1}}), crop, cv::Size{width, height}, 0, 0, cv::INTER_NEAREST);
   }
-  ImageWindow out;
-  out.centre = {x0 + 0.5 * (width - 1), y0 + 0.5 * (height - 1)};
-  out.size = {double(width), double(height)};
   if (crop.size() == out_size) {
     out.pixels = crop.clone();
   } else {
-    // Area averaging only when shrinking by 2 or more (its general, non-integer path is several
-    // times slower than bilinear, and below 2x bilinear's aliasing is small).
-    const bool shrinking = 2 * out_size.width <= width && 2 * out_size.height <= height;
     cv::resize(crop, out.pixels, out_size, 0, 0, shrinking ? cv::INTER_AREA : cv::INTER_LINEAR);
   }
   return out;
