@@ -17,7 +17,6 @@
 #include <unistd.h>
 
 #include <algorithm>
-#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -25,6 +24,7 @@
 #include <iostream>
 #include <map>
 #include <optional>
+#include <stop_token>
 #include <thread>
 
 #include "superion/common/logged_child.h"
@@ -70,12 +70,12 @@ std::string json(const Stats& s) {
 // fixed computation over 2 MB (a frame's worth of memory, as a tracker step touches; about 1 ms,
 // 1 % of a core) every 100 ms, timed: its median, p99 and max say how fast the machine was
 // while the latency was measured.
-std::vector<double> probe_machine(const std::atomic<bool>& stop) {
+std::vector<double> probe_machine(const std::stop_token& stop) {
   std::vector<double> ms;
   std::vector<float> v(std::size_t{1} << 19, 1.0F);
   auto next = Clock::now();
   volatile float sink = 0;
-  while (!stop) {
+  while (!stop.stop_requested()) {
     next += 100ms;
     std::this_thread::sleep_until(next);
     const auto t0 = Clock::now();
@@ -197,9 +197,8 @@ int main(int argc, char** argv) {
     std::map<std::int64_t, float> dat_ms;             // frame stamp -> DAT processing time
     std::map<std::int64_t, std::pair<std::int64_t, std::int64_t>> command_at;  // frame stamp -> first IbvsState (written, received)
     std::size_t ticks = 0;
-    std::atomic<bool> stop_probe{false};
     std::vector<double> probe_ms;
-    std::thread probe([&] { probe_ms = probe_machine(stop_probe); });
+    std::jthread probe([&](const std::stop_token& stop) { probe_ms = probe_machine(stop); });  // joined on any exit
     const auto until = Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(duration_s));
     while (Clock::now() < until) {
       ibvs.wait(100ms);
@@ -215,7 +214,7 @@ int main(int argc, char** argv) {
         if (!command_at.emplace(stamp, std::make_pair(s.info.source_timestamp_ns, s.info.receive_timestamp_ns)).second) ++ticks;
       }
     }
-    stop_probe = true;
+    probe.request_stop();
     probe.join();
     for (const auto& s : take_all(track)) {
       modes[transport::to_ns(s.data.header.stamp)] = s.data.mode;
