@@ -65,8 +65,9 @@ std::string json(const Stats& s) {
                      n(s.max), s.samples);
 }
 
-// The machine's own speed during the run: this shared virtual machine has phases in which the
-// same computation takes 30 % longer, whatever our processes do (docs/engine.md, "Latency"). A
+// The machine's own speed during the run: on this shared virtual machine the same binary's
+// tracker step took 1.4x longer at one hour than at another, the machine quiet both times
+// (docs/vision.md). A
 // fixed computation over 2 MB (a frame's worth of memory, as a tracker step touches; about 1 ms,
 // 1 % of a core) every 100 ms, timed: its median, p99 and max say how fast the machine was
 // while the latency was measured.

@@ -86,7 +86,8 @@ void area_resample(const cv::Mat& frame, int x0, int y0, int width, int height, 
   switch (frame.channels()) {
     case 1: area_resample<1>(frame, tx, ty, out); break;
     case 3: area_resample<3>(frame, tx, ty, out); break;
-    default: area_resample<4>(frame, tx, ty, out); break;
+    case 4: area_resample<4>(frame, tx, ty, out); break;
+    default: CV_Error(cv::Error::StsBadArg, "area_resample: 1, 3 or 4 channels");
   }
 }
 
@@ -111,7 +112,8 @@ ImageWindow sample_window(const cv::Mat& frame, const cv::Point2d& centre, const
   // window: for the engine's simulated target (a 326x482 window to 108x160) 0.2 ms, where the
   // bordered copy and OpenCV's general INTER_AREA took 0.5-1.0 ms (docs/engine.md, "Latency").
   const bool shrinking = 2 * out_size.width <= width && 2 * out_size.height <= height;
-  if (shrinking && inside.area() > 0 && frame.depth() == CV_8U && frame.channels() != 2 && frame.channels() <= 4) {
+  const int channels = frame.channels();
+  if (shrinking && inside.area() > 0 && frame.depth() == CV_8U && (channels == 1 || channels == 3 || channels == 4)) {
     area_resample(frame, x0, y0, width, height, out_size, out.pixels);
     return out;
   }
