@@ -6,6 +6,7 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <vector>
 
 namespace superion::vision::detail {
@@ -137,6 +138,98 @@ ImageWindow sample_window(const cv::Mat& frame, const cv::Point2d& centre, const
 
 namespace {
 
+// One axis of bilinear interpolation: output pixel u reads source pixels i0[u] and i1[u] (clamped:
+// the replicated border) with weight w[u] on i1.
+struct LinearTaps {
+  std::vector<int> i0, i1;
+  std::vector<float> w;
+};
+
+void linear_taps(double origin, double step, int out, int size, LinearTaps& t) {
+  t.i0.resize(std::size_t(out));
+  t.i1.resize(std::size_t(out));
+  t.w.resize(std::size_t(out));
+  for (int u = 0; u < out; ++u) {
+    const double x = origin + step * u;
+    const double f = std::floor(x);
+    const int i = int(f);
+    t.i0[std::size_t(u)] = std::clamp(i, 0, size - 1);
+    t.i1[std::size_t(u)] = std::clamp(i + 1, 0, size - 1);
+    t.w[std::size_t(u)] = float(x - f);
+  }
+}
+
+template <int Channels>
+void resample_scaled(const cv::Mat& src, const LinearTaps& tx, const LinearTaps& ty, cv::Mat& out) {
+  for (int v = 0; v < out.rows; ++v) {
+    const std::uint8_t* r0 = src.ptr<std::uint8_t>(ty.i0[std::size_t(v)]);
+    const std::uint8_t* r1 = src.ptr<std::uint8_t>(ty.i1[std::size_t(v)]);
+    const float wy = ty.w[std::size_t(v)];
+    std::uint8_t* o = out.ptr<std::uint8_t>(v);
+    for (int u = 0; u < out.cols; ++u) {
+      const int a = tx.i0[std::size_t(u)] * Channels, b = tx.i1[std::size_t(u)] * Channels;
+      const float wx = tx.w[std::size_t(u)];
+      for (int c = 0; c < Channels; ++c) {
+        const float top = float(r0[a + c]) + wx * (float(r0[b + c]) - float(r0[a + c]));
+        const float bottom = float(r1[a + c]) + wx * (float(r1[b + c]) - float(r1[a + c]));
+        o[u * Channels + c] = cv::saturate_cast<std::uint8_t>(top + wy * (bottom - top));
+      }
+    }
+  }
+}
+
+template <int Channels>
+void cell_means(const cv::Mat& image, int cell, cv::Mat& out) {
+  const float inv_area = 1.0f / float(cell * cell);
+  thread_local std::vector<int> sums;
+  sums.resize(std::size_t(out.cols) * Channels);
+  for (int cy = 0; cy < out.rows; ++cy) {
+    std::fill(sums.begin(), sums.end(), 0);
+    for (int y = cy * cell; y < (cy + 1) * cell; ++y) {
+      const std::uint8_t* row = image.ptr<std::uint8_t>(y);
+      for (int cx = 0; cx < out.cols; ++cx) {
+        const std::uint8_t* p = row + std::ptrdiff_t(cx) * cell * Channels;
+        for (int k = 0; k < cell; ++k) {
+          for (int c = 0; c < Channels; ++c) sums[std::size_t(cx) * Channels + c] += p[k * Channels + c];
+        }
+      }
+    }
+    std::uint8_t* o = out.ptr<std::uint8_t>(cy);
+    // Rounded as OpenCV's area resize by a whole factor rounds (half to even).
+    for (std::size_t i = 0; i < sums.size(); ++i) o[i] = cv::saturate_cast<std::uint8_t>(float(sums[i]) * inv_area);
+  }
+}
+
+}  // namespace
+
+void resample_scaled(const cv::Mat& src, const cv::Point2d& origin, const cv::Point2d& step, const cv::Size& out_size,
+                     cv::Mat& out) {
+  CV_Assert(!src.empty() && src.depth() == CV_8U && (src.channels() == 1 || src.channels() == 3));
+  CV_Assert(out_size.width > 0 && out_size.height > 0);
+  thread_local LinearTaps tx, ty;
+  linear_taps(origin.x, step.x, out_size.width, src.cols, tx);
+  linear_taps(origin.y, step.y, out_size.height, src.rows, ty);
+  out.create(out_size, src.type());
+  if (src.channels() == 1) {
+    resample_scaled<1>(src, tx, ty, out);
+  } else {
+    resample_scaled<3>(src, tx, ty, out);
+  }
+}
+
+void cell_means(const cv::Mat& image8, int cell, cv::Mat& out) {
+  CV_Assert(image8.depth() == CV_8U && (image8.channels() == 1 || image8.channels() == 3) && cell >= 1);
+  CV_Assert(!image8.empty() && image8.cols % cell == 0 && image8.rows % cell == 0);
+  out.create(image8.rows / cell, image8.cols / cell, image8.type());
+  if (image8.channels() == 1) {
+    cell_means<1>(image8, cell, out);
+  } else {
+    cell_means<3>(image8, cell, out);
+  }
+}
+
+namespace {
+
 // sRGB 8-bit value to linear light in [0, 1] (IEC 61966-2-1), for every value.
 const std::array<float, 256>& srgb_to_linear() {
   static const std::array<float, 256> table = [] {
@@ -150,8 +243,22 @@ const std::array<float, 256>& srgb_to_linear() {
   return table;
 }
 
+// The cube root of t in (0.008856, 1.1] (lab_f's range): a first guess from the float's exponent
+// bits (dividing the biased exponent by three), then Newton steps, each of which squares the
+// relative error: 3 % -> 1e-3 -> 1e-6 -> float precision. About a fifth of std::cbrt's cost, which
+// handles every float.
+float cube_root(float t) {
+  std::uint32_t bits = 0;
+  std::memcpy(&bits, &t, sizeof bits);
+  bits = bits / 3 + 709921077u;  // (127 - 127 / 3) << 23, corrected for the mantissa's mean
+  float y = 0.0f;
+  std::memcpy(&y, &bits, sizeof y);
+  for (int i = 0; i < 3; ++i) y = y - (y * y * y - t) / (3.0f * y * y);
+  return y;
+}
+
 // CIE's f(t) of the L*a*b* definition.
-float lab_f(float t) { return t > 0.008856f ? std::cbrt(t) : 7.787f * t + 16.0f / 116.0f; }
+float lab_f(float t) { return t > 0.008856f ? cube_root(t) : 7.787f * t + 16.0f / 116.0f; }
 
 }  // namespace
 

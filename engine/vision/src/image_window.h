@@ -20,6 +20,20 @@ struct ImageWindow {
 ImageWindow sample_window(const cv::Mat& frame, const cv::Point2d& centre, const cv::Size2d& size,
                           const cv::Size& out_size);
 
+// Bilinear resampling by an axis-aligned affine map: out(u, v) = src(origin.x + step.x u,
+// origin.y + step.y v), pixel-centre coordinates, the border replicated (cv::warpAffine with
+// WARP_INVERSE_MAP, INTER_LINEAR, BORDER_REPLICATE for a diagonal map, but with exact weights where
+// OpenCV quantises the position to 1/32 pixel). 8-bit, 1 or 3 channels. For the small samples of
+// the scale filter, where warpAffine's set-up (a coordinate map per block, a parallel loop) costs
+// several times the interpolation.
+void resample_scaled(const cv::Mat& src, const cv::Point2d& origin, const cv::Point2d& step, const cv::Size& out_size,
+                     cv::Mat& out);
+
+// The mean of every cell x cell block of an 8-bit image whose sides are whole cells: what
+// cv::resize with INTER_AREA gives for that whole factor (the same rounding, except for a factor
+// of 2, where OpenCV's own fast path rounds halves up), without its set-up.
+void cell_means(const cv::Mat& image8, int cell, cv::Mat& out);
+
 // CIE L*a*b* (D65, sRGB gamma) of every pixel of an 8-bit BGR image, appended to `planes` as three
 // CV_32F planes scaled as OpenCV's 8-bit Lab divided by 255, minus 0.5: L/100 - 0.5,
 // (a + 128)/255 - 0.5, (b + 128)/255 - 0.5, each in about [-0.5, 0.5]. Our own conversion, meant for

@@ -169,7 +169,7 @@ class Kcf final : public Tracker {
       // Colour: the CIE Lab mean of every cell, centred and scaled to [-0.5, 0.5], as three more
       // channels (fHOG sees only grey edges; a bright or coloured target on texture needs this).
       // (Lab of the cell's mean colour: the cells are small, and it costs a 16th of the pixels.)
-      cv::resize(w.pixels, cell_colors_, cells_, 0, 0, cv::INTER_AREA);
+      detail::cell_means(w.pixels, config_.cell_size_px, cell_colors_);
       detail::append_lab_planes(cell_colors_, planes_);
     }
     return {to_spectra(planes_, cosine_window_), w.centre, w.size};

@@ -108,15 +108,13 @@ void ScaleFilter::sample_column(int i) {
   // frame px spread over the model's W pixels.
   const double fx = base_size_.width * window_scale_ * a / big_ratio_.x / model_size_.width;
   const double fy = base_size_.height * window_scale_ * a / big_ratio_.y / model_size_.height;
-  const cv::Matx23d model_to_big{fx, 0.0, big_centre_.x - fx * 0.5 * (model_size_.width - 1),
-                                 0.0, fy, big_centre_.y - fy * 0.5 * (model_size_.height - 1)};
-  cv::warpAffine(big_gray_, sample_, model_to_big, model_size_, cv::INTER_LINEAR | cv::WARP_INVERSE_MAP,
-                 cv::BORDER_REPLICATE);
+  const cv::Point2d origin{big_centre_.x - fx * 0.5 * (model_size_.width - 1),
+                           big_centre_.y - fy * 0.5 * (model_size_.height - 1)};
+  resample_scaled(big_gray_, origin, {fx, fy}, model_size_, sample_);
   compute_fhog(sample_, kScaleCellPx, planes_);
   if (big_bgr_.channels() == 3) {
-    cv::warpAffine(big_bgr_, sample_, model_to_big, model_size_, cv::INTER_LINEAR | cv::WARP_INVERSE_MAP,
-                   cv::BORDER_REPLICATE);
-    cv::resize(sample_, cell_colors_, planes_[0].size(), 0, 0, cv::INTER_AREA);
+    resample_scaled(big_bgr_, origin, {fx, fy}, model_size_, sample_);
+    cell_means(sample_, kScaleCellPx, cell_colors_);
     append_lab_planes(cell_colors_, planes_);
   }
   const int per_plane = int(planes_[0].total());
