@@ -34,10 +34,11 @@ void cell_histograms(const cv::Mat& image, int cell, int cells_x, int cells_y, s
       const P* down = image.ptr<P>(std::min(y + 1, h - 1));
       float* gx = dx.ptr<float>(y);
       float* gy = dy.ptr<float>(y);
-      for (int x = 0; x < w; ++x) {
-        gx[x] = float(row[std::min(x + 1, w - 1)]) - float(row[std::max(x - 1, 0)]);
-        gy[x] = float(down[x]) - float(up[x]);
-      }
+      for (int x = 0; x < w; ++x) gy[x] = float(down[x]) - float(up[x]);
+      // The interior without a clamp per pixel (a loop the compiler vectorises), then the two ends.
+      for (int x = 1; x + 1 < w; ++x) gx[x] = float(row[x + 1]) - float(row[x - 1]);
+      gx[0] = float(row[std::min(1, w - 1)]) - float(row[0]);
+      if (w > 1) gx[w - 1] = float(row[w - 1]) - float(row[w - 2]);
     }
   };
   if (image.depth() == CV_8U) {
@@ -97,10 +98,55 @@ void cell_histograms(const cv::Mat& image, int cell, int cells_x, int cells_y, s
       bottom[right + b1] += wy1 * wx1 * m1;
     }
   }
-  hist.resize(std::size_t(cells_x) * cells_y * kSensitiveBins);
-  for (int y = 0; y < cells_y; ++y) {
-    const float* src = &padded[(std::size_t(y + 1) * padded_x + 1) * kSensitiveBins];
-    std::copy_n(src, std::size_t(cells_x) * kSensitiveBins, &hist[std::size_t(y) * cells_x * kSensitiveBins]);
+  // Out bin by bin (bin-major: plane b is cells_y x cells_x), for the normalisation's loops over
+  // the cells of a row.
+  const std::size_t cells = std::size_t(cells_x) * cells_y;
+  hist.resize(cells * kSensitiveBins);
+  for (int b = 0; b < kSensitiveBins; ++b) {  // reading across the bins, writing along the rows
+    for (int y = 0; y < cells_y; ++y) {
+      const float* src = &padded[(std::size_t(y + 1) * padded_x + 1) * kSensitiveBins + std::size_t(b)];
+      float* dst = &hist[std::size_t(b) * cells + std::size_t(y) * cells_x];
+      for (int x = 0; x < cells_x; ++x) dst[x] = src[std::size_t(x) * kSensitiveBins];
+    }
+  }
+}
+
+float truncated(float v) { return v < kTruncation ? v : kTruncation; }
+
+// One row of a contrast-sensitive feature: out = 0.5 sum_n min(h n_n, 0.2), the four truncated
+// values added to the texture sums. norms and texture hold four rows of `cells` each. Separate
+// functions with restrict pointers: told that nothing aliases, the compiler vectorises them.
+void sensitive_row(const float* __restrict h, const float* __restrict norms, int cells, float* __restrict out,
+                   float* __restrict texture) {
+  const float* n0 = norms;
+  const float* n1 = norms + cells;
+  const float* n2 = norms + 2 * cells;
+  const float* n3 = norms + 3 * cells;
+  float* t0 = texture;
+  float* t1 = texture + cells;
+  float* t2 = texture + 2 * cells;
+  float* t3 = texture + 3 * cells;
+  for (int x = 0; x < cells; ++x) {
+    const float v0 = truncated(h[x] * n0[x]), v1 = truncated(h[x] * n1[x]);
+    const float v2 = truncated(h[x] * n2[x]), v3 = truncated(h[x] * n3[x]);
+    out[x] = 0.5f * (((v0 + v1) + v2) + v3);
+    t0[x] += v0;
+    t1[x] += v1;
+    t2[x] += v2;
+    t3[x] += v3;
+  }
+}
+
+// One row of a contrast-insensitive feature, from the two opposite sensitive bins h0 and h1.
+void insensitive_row(const float* __restrict h0, const float* __restrict h1, const float* __restrict norms, int cells,
+                     float* __restrict out) {
+  const float* n0 = norms;
+  const float* n1 = norms + cells;
+  const float* n2 = norms + 2 * cells;
+  const float* n3 = norms + 3 * cells;
+  for (int x = 0; x < cells; ++x) {
+    const float s = h0[x] + h1[x];
+    out[x] = 0.5f * (((truncated(s * n0[x]) + truncated(s * n1[x])) + truncated(s * n2[x])) + truncated(s * n3[x]));
   }
 }
 
@@ -113,54 +159,71 @@ void compute_fhog(const cv::Mat& image, int cell_size_px, std::vector<cv::Mat>& 
   thread_local std::vector<float> hist;  // reused buffers: no allocation per call
   cell_histograms(image, cell_size_px, cells_x, cells_y, hist);
 
-  // Energy of each cell: squared norm of its contrast-insensitive histogram (paper eq. 19's N).
+  // Energy of each cell: squared norm of its contrast-insensitive histogram (paper eq. 19's N),
+  // into a grid padded by one cell whose edge repeats the grid's edge cells (they stand in for the
+  // missing neighbours).
+  const std::size_t cells = std::size_t(cells_x) * cells_y;
+  const int ex = cells_x + 2;
   thread_local std::vector<float> energy;
-  energy.resize(std::size_t(cells_x) * cells_y);
-  for (std::size_t c = 0; c < energy.size(); ++c) {
-    const float* h = &hist[c * kSensitiveBins];
-    float e = 0.0f;
-    for (int b = 0; b < kInsensitiveBins; ++b) e += (h[b] + h[b + kInsensitiveBins]) * (h[b] + h[b + kInsensitiveBins]);
-    energy[c] = e;
+  energy.assign(std::size_t(ex) * (cells_y + 2), 0.0f);
+  for (int b = 0; b < kInsensitiveBins; ++b) {
+    const float* h0 = &hist[std::size_t(b) * cells];
+    const float* h1 = &hist[std::size_t(b + kInsensitiveBins) * cells];
+    for (int y = 0; y < cells_y; ++y) {
+      float* e = &energy[std::size_t(y + 1) * ex + 1];
+      const std::size_t row = std::size_t(y) * cells_x;
+      for (int x = 0; x < cells_x; ++x) {
+        const float s = h0[row + x] + h1[row + x];
+        e[x] += s * s;
+      }
+    }
   }
-  auto energy_at = [&](int y, int x) {  // the grid's edge cells stand in for the missing neighbours
-    return energy[std::size_t(std::clamp(y, 0, cells_y - 1)) * cells_x + std::clamp(x, 0, cells_x - 1)];
-  };
+  for (int y = 1; y <= cells_y; ++y) {
+    float* e = &energy[std::size_t(y) * ex];
+    e[0] = e[1];
+    e[ex - 1] = e[ex - 2];
+  }
+  std::copy_n(&energy[std::size_t(ex)], ex, energy.begin());
+  std::copy_n(&energy[std::size_t(cells_y) * ex], ex, &energy[std::size_t(cells_y + 1) * ex]);
 
   planes.resize(kFhogChannels);
   for (cv::Mat& p : planes) p.create(cells_y, cells_x, CV_32F);
   constexpr float kEps = 1e-4f;
-  std::array<float*, kFhogChannels> out{};  // row y of every plane
+  // Row by row, each feature over the row's cells: loops of independent lanes, which the compiler
+  // vectorises (a cell at a time, the truncations were branches and took half of the time).
+  thread_local std::vector<float> norms, texture;
+  norms.resize(4 * std::size_t(cells_x));
+  texture.resize(4 * std::size_t(cells_x));
   for (int y = 0; y < cells_y; ++y) {
-    for (int c = 0; c < kFhogChannels; ++c) out[std::size_t(c)] = planes[std::size_t(c)].ptr<float>(y);
-    for (int x = 0; x < cells_x; ++x) {
-      // The four normalisation factors 1/N_{d,g}(i,j), d, g in {-1, +1} (paper eq. 20).
-      std::array<float, 4> norm{};
-      int k = 0;
-      for (int dy : {-1, 1}) {
-        for (int dx : {-1, 1}) {
-          const float block = energy_at(y, x) + energy_at(y + dy, x) + energy_at(y, x + dx) + energy_at(y + dy, x + dx);
-          norm[k++] = 1.0f / std::sqrt(block + kEps);
+    // The four normalisation factors 1/N_{d,g}(i,j), d, g in {-1, +1} (paper eq. 20).
+    const float* e = &energy[std::size_t(y + 1) * ex + 1];
+    int k = 0;
+    for (int dy : {-1, 1}) {
+      for (int dx : {-1, 1}) {
+        const float* ey = e + std::ptrdiff_t(dy) * ex;
+        float* n = &norms[std::size_t(k++) * cells_x];
+        for (int x = 0; x < cells_x; ++x) {
+          const float block = e[x] + ey[x] + e[x + dx] + ey[x + dx];
+          n[x] = 1.0f / std::sqrt(block + kEps);
         }
       }
-      const float* h = &hist[(std::size_t(y) * cells_x + x) * kSensitiveBins];
-      std::array<float, 4> texture{};
-      // Features: the sum over the four truncated normalisations (x 0.5), i.e. the paper's
-      // projection of the 4 x 27 features onto their sums over normalisations (sec. 6.3).
-      for (int b = 0; b < kSensitiveBins; ++b) {
-        float sum = 0.0f;
-        for (int n = 0; n < 4; ++n) {
-          const float v = std::min(h[b] * norm[n], kTruncation);
-          sum += v;
-          texture[n] += v;
-        }
-        out[std::size_t(b)][x] = 0.5f * sum;
-      }
-      for (int b = 0; b < kInsensitiveBins; ++b) {
-        float sum = 0.0f;
-        for (int n = 0; n < 4; ++n) sum += std::min((h[b] + h[b + kInsensitiveBins]) * norm[n], kTruncation);
-        out[std::size_t(kSensitiveBins + b)][x] = 0.5f * sum;
-      }
-      for (int n = 0; n < 4; ++n) out[std::size_t(kSensitiveBins + kInsensitiveBins + n)][x] = kTextureWeight * texture[std::size_t(n)];
+    }
+    std::fill(texture.begin(), texture.end(), 0.0f);
+    const std::size_t row = std::size_t(y) * cells_x;
+    // Features: the sum over the four truncated normalisations (x 0.5), i.e. the paper's
+    // projection of the 4 x 27 features onto their sums over normalisations (sec. 6.3).
+    for (int b = 0; b < kSensitiveBins; ++b) {
+      sensitive_row(&hist[std::size_t(b) * cells + row], norms.data(), cells_x, planes[std::size_t(b)].ptr<float>(y),
+                    texture.data());
+    }
+    for (int b = 0; b < kInsensitiveBins; ++b) {
+      insensitive_row(&hist[std::size_t(b) * cells + row], &hist[std::size_t(b + kInsensitiveBins) * cells + row],
+                      norms.data(), cells_x, planes[std::size_t(kSensitiveBins + b)].ptr<float>(y));
+    }
+    for (int n = 0; n < 4; ++n) {
+      const float* t = &texture[std::size_t(n) * cells_x];
+      float* out = planes[std::size_t(kSensitiveBins + kInsensitiveBins + n)].ptr<float>(y);
+      for (int x = 0; x < cells_x; ++x) out[x] = kTextureWeight * t[x];
     }
   }
 }

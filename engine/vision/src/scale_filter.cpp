@@ -63,9 +63,24 @@ void ScaleFilter::init(const cv::Mat& frame, const cv::Point2d& centre, const cv
     interpolated_factors_.at<double>(m) = std::pow(config_.scale_step, e);
     interpolated_positions_.at<double>(m) = 0.5 * (S - 1) + e * samples_per_step;  // in samples
   }
-  window_ = S >= 3 ? cv::Mat(1, S, CV_32F) : cv::Mat::ones(1, S, CV_32F);
-  for (int i = 0; S >= 3 && i < S; ++i) window_.at<float>(i) = float(0.5 - 0.5 * std::cos(2.0 * CV_PI * (i + 1) / (S + 1)));
-  cv::dft(labels, labels_spectrum_, cv::DFT_COMPLEX_OUTPUT | cv::DFT_ROWS);
+  // The DFT over the scale axis as a matrix (S x 2K, K = (S + 1) / 2): column 2k, 2k + 1 of row i
+  // hold w_i cos(2 pi i k / S) and -w_i sin(2 pi i k / S), w the Hann window over the scales. The
+  // samples are real, so the K non-negative frequencies are the whole spectrum (X_{S-k} =
+  // conj(X_k)); a product by this small matrix costs a third of cv::dft's row transforms of this
+  // odd length, and everything after works on half the columns.
+  const int K = (S + 1) / 2;
+  dft_matrix_.create(S, 2 * K, CV_32F);
+  for (int i = 0; i < S; ++i) {
+    const double w = S >= 3 ? 0.5 - 0.5 * std::cos(2.0 * CV_PI * (i + 1) / (S + 1)) : 1.0;
+    for (int k = 0; k < K; ++k) {
+      const double phase = 2.0 * CV_PI * double(i) * k / S;
+      dft_matrix_.at<float>(i, 2 * k) = float(w * std::cos(phase));
+      dft_matrix_.at<float>(i, 2 * k + 1) = float(-w * std::sin(phase));
+    }
+  }
+  cv::Mat labels_spectrum;
+  cv::dft(labels, labels_spectrum, cv::DFT_COMPLEX_OUTPUT | cv::DFT_ROWS);
+  labels_spectrum_ = labels_spectrum.colRange(0, K).clone();
 
   // The box stays at least kMinTrackedSidePx a side and inside the frame's size (DSST's bounds).
   const double smallest = std::min(target_size.width, target_size.height);
@@ -130,14 +145,22 @@ const cv::Mat& ScaleFilter::sample_spectra(const cv::Mat& frame, const cv::Point
   const int S = factors_.cols;
   prepare_window(frame, centre, scale);
   for (int i = 0; i < S; ++i) sample_column(i);
-  // The Hann window over the scales, then the DFT of every feature row over the scale axis.
-  features_.create(raw_.size(), CV_32F);
+  // The Hann window over the scales and the DFT of every feature row over the scale axis, in one
+  // product by dft_matrix_ (the accumulators stay in registers; the compiler vectorises over k).
+  const int K = dft_matrix_.cols / 2;
+  spectra_.create(raw_.rows, K, CV_32FC2);
+  thread_local std::vector<float> acc;
+  acc.resize(std::size_t(2 * K));
   for (int r = 0; r < raw_.rows; ++r) {
     const float* in = raw_.ptr<float>(r);
-    float* out = features_.ptr<float>(r);
-    for (int i = 0; i < S; ++i) out[i] = window_.at<float>(i) * in[i];
+    std::fill(acc.begin(), acc.end(), 0.0f);
+    for (int i = 0; i < S; ++i) {
+      const float v = in[i];
+      const float* m = dft_matrix_.ptr<float>(i);
+      for (int k = 0; k < 2 * K; ++k) acc[std::size_t(k)] += v * m[k];
+    }
+    std::copy(acc.begin(), acc.end(), spectra_.ptr<float>(r));
   }
-  cv::dft(features_, spectra_, cv::DFT_COMPLEX_OUTPUT | cv::DFT_ROWS);
   return spectra_;
 }
 
@@ -147,26 +170,17 @@ double ScaleFilter::estimate(const cv::Mat& frame, const cv::Point2d& centre, do
   last_sample_ = z;  // a view of spectra_: learn() runs before the next sample
   last_centre_ = centre;
   last_scale_ = scale;
-  // Response y = F^-1{ sum_l conj(A^l) Z^l / (B + lambda) } (eq. 6).
+  // Response y = F^-1{ sum_l conj(A^l) Z^l / (B + lambda) } (eq. 6), on the K non-negative
+  // frequencies R_k (B is real: a sum of |F|^2).
   cv::Mat response_spectrum = summed_product(numerator_, z);
-  std::vector<cv::Mat> parts;
-  cv::split(denominator_, parts);
-  const cv::Mat denominator = parts[0] + config_.lambda;  // B is real: sum of |F|^2
-  cv::split(response_spectrum, parts);
-  for (cv::Mat& p : parts) p /= denominator;
-  cv::merge(parts, response_spectrum);
-  if (factors_.cols == interpolated_factors_.cols) {  // every scale sampled (DSST)
-    cv::Mat response;
-    cv::idft(response_spectrum, response, cv::DFT_SCALE | cv::DFT_REAL_OUTPUT | cv::DFT_ROWS);
-    cv::Point best;
-    cv::minMaxLoc(response, nullptr, nullptr, nullptr, &best);
-    return std::clamp(scale * factors_.at<double>(best.x), min_scale_, max_scale_);
-  }
-  // fDSST: the response's Fourier series (the band-limited interpolation of the S samples,
-  // R_k for |k| <= (S-1)/2, S odd) evaluated at the interpolated scales' positions t:
-  // y(t) = (R_0 + 2 sum_k Re(R_k e^{2 pi i k t / S})) / S.
+  cv::Vec2f* R = response_spectrum.ptr<cv::Vec2f>();
+  const cv::Vec2f* B = denominator_.ptr<cv::Vec2f>();
+  for (int k = 0; k < response_spectrum.cols; ++k) R[k] /= B[k][0] + float(config_.lambda);
+  // The response's Fourier series (the band-limited interpolation of the S samples, R_k for
+  // |k| <= (S-1)/2, S odd, R_{-k} = conj(R_k)) evaluated at every scale's position t, in samples:
+  // y(t) = (R_0 + 2 sum_k Re(R_k e^{2 pi i k t / S})) / S. At whole t (every scale sampled: DSST)
+  // this is the inverse DFT; between samples (fDSST), its interpolation.
   const int S = factors_.cols;
-  const cv::Vec2f* R = response_spectrum.ptr<cv::Vec2f>();
   int best = 0;
   double best_value = -std::numeric_limits<double>::infinity();
   for (int m = 0; m < interpolated_factors_.cols; ++m) {
@@ -189,7 +203,7 @@ void ScaleFilter::learn(const cv::Mat& frame, const cv::Point2d& centre, double 
   const cv::Mat f = same ? last_sample_ : sample_spectra(frame, centre, scale);  // a header: shares the data
   last_sample_.release();
   // A = F . conj(G) per feature row, B = sum_l |F^l|^2, each interpolated with eta = learning_rate
-  // (eq. 5a, 5b; the first frame takes them as they are).
+  // (eq. 5a, 5b; the first frame takes them as they are); on the K non-negative frequencies.
   const cv::Mat denominator = summed_product(f, f);
   const bool first = numerator_.empty() || numerator_.size() != f.size();
   const float eta = first ? 1.0f : float(config_.learning_rate);

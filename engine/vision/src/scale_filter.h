@@ -28,7 +28,8 @@ class ScaleFilter {
 
  private:
   // The S scale samples' features, one column each (d x S, CV_32F), weighted by a Hann window over
-  // the scales, transformed row by row (DFT over the scale axis).
+  // the scales, transformed row by row (DFT over the scale axis): d x K complex, the K = (S + 1) / 2
+  // non-negative frequencies.
   // The result is a view of spectra_, valid until the next call.
   const cv::Mat& sample_spectra(const cv::Mat& frame, const cv::Point2d& centre, double scale);
   // The window around `centre` at `scale` that every column is resampled from (big_*).
@@ -42,15 +43,16 @@ class ScaleFilter {
   cv::Size model_size_;      // px every scale sample is resampled to
   cv::Mat factors_;          // 1 x S, the sampled scales (S = config.sampled_scales)
   cv::Mat interpolated_factors_, interpolated_positions_;  // 1 x S_i: a^m, and where each lies in samples
-  cv::Mat window_;           // 1 x S Hann weights
-  cv::Mat labels_spectrum_;  // 1 x S complex, DFT of the Gaussian label centred on the middle scale
-  cv::Mat numerator_;        // d x S complex, A = conj(G) . F (eq. 5a)
-  cv::Mat denominator_;      // 1 x S complex, B = sum_l conj(F^l) . F^l (eq. 5b)
+  cv::Mat dft_matrix_;       // S x 2K: the Hann window and the DFT over the scales, K = (S + 1) / 2
+  // The spectra below keep the K non-negative frequencies (the samples are real).
+  cv::Mat labels_spectrum_;  // 1 x K complex, DFT of the Gaussian label centred on the middle scale
+  cv::Mat numerator_;        // d x K complex, A = conj(G) . F (eq. 5a)
+  cv::Mat denominator_;      // 1 x K complex, B = sum_l conj(F^l) . F^l (eq. 5b)
   double min_scale_ = 1.0, max_scale_ = 1.0;
   // Buffers reused from frame to frame: the d x S matrices exceed glibc's mmap threshold, and
   // allocating them per call costs page faults every frame.
   // raw_: d x S, the samples' features before the Hann window.
-  cv::Mat raw_, features_, spectra_, sample_, cell_colors_;
+  cv::Mat raw_, spectra_, sample_, cell_colors_;
   // The prepared window (grey and the frame's own type), frame px per window px on each axis, the
   // window pixel of the requested centre, and the scale it was prepared for.
   cv::Mat big_gray_, big_bgr_;
