@@ -32,6 +32,25 @@ cv::Mat summed_product(const cv::Mat& a, const cv::Mat& b) {
   return sum;
 }
 
+// spectra (d x K complex) = features (d x S) x dft (S x 2K), row by row. Width = 2K known at compile
+// time keeps a row's accumulators in registers (twice as fast as a runtime width); 0: any width.
+template <int Width>
+void scale_spectra(const cv::Mat& features, const cv::Mat& dft, cv::Mat& spectra) {
+  constexpr int kMaxWidth = 2 * ((65 + 1) / 2);  // S <= 65
+  const int width = Width > 0 ? Width : dft.cols;
+  CV_Assert(dft.cols == width && width <= kMaxWidth);
+  for (int r = 0; r < features.rows; ++r) {
+    const float* __restrict in = features.ptr<float>(r);
+    float acc[Width > 0 ? Width : kMaxWidth] = {};
+    for (int i = 0; i < dft.rows; ++i) {
+      const float v = in[i];
+      const float* __restrict m = dft.ptr<float>(i);
+      for (int k = 0; k < width; ++k) acc[k] += v * m[k];
+    }
+    std::copy_n(acc, width, spectra.ptr<float>(r));
+  }
+}
+
 }  // namespace
 
 void ScaleFilter::init(const cv::Mat& frame, const cv::Point2d& centre, const cv::Size2d& target_size) {
@@ -146,20 +165,12 @@ const cv::Mat& ScaleFilter::sample_spectra(const cv::Mat& frame, const cv::Point
   prepare_window(frame, centre, scale);
   for (int i = 0; i < S; ++i) sample_column(i);
   // The Hann window over the scales and the DFT of every feature row over the scale axis, in one
-  // product by dft_matrix_ (the accumulators stay in registers; the compiler vectorises over k).
-  const int K = dft_matrix_.cols / 2;
-  spectra_.create(raw_.rows, K, CV_32FC2);
-  thread_local std::vector<float> acc;
-  acc.resize(std::size_t(2 * K));
-  for (int r = 0; r < raw_.rows; ++r) {
-    const float* in = raw_.ptr<float>(r);
-    std::fill(acc.begin(), acc.end(), 0.0f);
-    for (int i = 0; i < S; ++i) {
-      const float v = in[i];
-      const float* m = dft_matrix_.ptr<float>(i);
-      for (int k = 0; k < 2 * K; ++k) acc[std::size_t(k)] += v * m[k];
-    }
-    std::copy(acc.begin(), acc.end(), spectra_.ptr<float>(r));
+  // product by dft_matrix_.
+  spectra_.create(raw_.rows, dft_matrix_.cols / 2, CV_32FC2);
+  switch (dft_matrix_.cols) {  // the accumulators in registers for the usual S (33: DSST, 17: fDSST)
+    case 34: scale_spectra<34>(raw_, dft_matrix_, spectra_); break;
+    case 18: scale_spectra<18>(raw_, dft_matrix_, spectra_); break;
+    default: scale_spectra<0>(raw_, dft_matrix_, spectra_); break;
   }
   return spectra_;
 }
