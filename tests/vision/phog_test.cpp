@@ -1,6 +1,7 @@
 #include "superion/vision/phog.h"
 
 #include <gtest/gtest.h>
+#include <opencv2/imgproc.hpp>
 
 #include <numeric>
 
@@ -117,6 +118,29 @@ TEST(Phog, LargeRoiIsShrunkFirstWithTheSameShape) {
   ASSERT_TRUE(shrunk.is_ok());
   EXPECT_LT(shrunk.value().edge_pixels, 200);  // about 64 rows of edge, not 400
   EXPECT_GT(shrunk.value().histogram[0], 0.3f);
+}
+
+TEST(Phog, TheRoiOfAGreyOrAColourFrameSeesNothingAroundIt) {
+  // A flat ROI inside a frame whose edges run along the ROI's border: the same zero PHOG whether
+  // the frame is grey (the ROI a view into it) or colour (the ROI converted into a copy); the
+  // gradient filters must not reach past the ROI.
+  cv::Mat gray(60, 60, CV_8UC1, cv::Scalar(30));
+  gray(cv::Rect{20, 20, 20, 20}).setTo(200);
+  cv::Mat bgr;
+  cv::cvtColor(gray, bgr, cv::COLOR_GRAY2BGR);
+  for (const cv::Mat& frame : {gray, bgr}) {
+    const Result<Phog> p = compute_phog(frame, {20, 20, 20, 20}, config(4, 360, 1));
+    ASSERT_TRUE(p.is_ok()) << p.error();
+    EXPECT_EQ(p.value().edge_pixels, 0) << "channels " << frame.channels();
+  }
+  // And a ROI shrunk first (longer side above max_side_px) likewise.
+  PhogConfig c = config(4, 360, 1);
+  c.max_side_px = 10;
+  for (const cv::Mat& frame : {gray, bgr}) {
+    const Result<Phog> p = compute_phog(frame, {20, 20, 20, 20}, c);
+    ASSERT_TRUE(p.is_ok()) << p.error();
+    EXPECT_EQ(p.value().edge_pixels, 0) << "shrunk, channels " << frame.channels();
+  }
 }
 
 TEST(Phog, ValidateNamesTheKey) {

@@ -8,6 +8,7 @@
 #include <numbers>
 
 #include "config_check.h"
+#include "image_window.h"
 #include "superion/vision/frame.h"
 #include "superion/vision/quad.h"
 
@@ -52,25 +53,20 @@ std::size_t phog_length(const PhogConfig& config) {
   return cells * std::size_t(config.bins);
 }
 
-Result<Phog> compute_phog(const cv::Mat& gray_patch, const PhogConfig& config) {
-  if (gray_patch.empty() || gray_patch.type() != CV_8UC1) return Result<Phog>::error("PHOG needs an 8-bit grey patch");
-  if (gray_patch.cols < kMinPatchSidePx || gray_patch.rows < kMinPatchSidePx) {
-    return Result<Phog>::error("PHOG patch " + std::to_string(gray_patch.cols) + "x" +
-                               std::to_string(gray_patch.rows) + " is smaller than 4x4 pixels");
-  }
-  cv::Mat patch = gray_patch;
-  const int longer = std::max(patch.cols, patch.rows);
-  if (config.max_side_px > 0 && longer > config.max_side_px) {
-    const double s = double(config.max_side_px) / longer;
-    cv::resize(gray_patch, patch, cv::Size{std::max(kMinPatchSidePx, cvRound(patch.cols * s)),
-                                           std::max(kMinPatchSidePx, cvRound(patch.rows * s))},
-               0, 0, cv::INTER_AREA);
-  }
+namespace {
 
-  cv::Mat edges, gx, gy;
-  cv::Canny(patch, edges, config.canny_low, config.canny_high);
-  cv::Sobel(patch, gx, CV_32F, 1, 0, 3);
-  cv::Sobel(patch, gy, CV_32F, 0, 1, 3);
+// The PHOG of an 8-bit grey patch already at its working size.
+Phog phog_of(const cv::Mat& patch, const PhogConfig& config) {
+  // One pair of Sobel derivatives (16-bit, exact for 8-bit pixels) for both Canny's edges and the
+  // votes: Canny given them does not compute its own, and the votes need no float copies. The
+  // replicated border is the one Canny uses for the derivatives it computes itself; isolated, so
+  // that a patch which is a view of a frame (the model's ROI of a grey frame) never sees the
+  // pixels around it, as a patch copied out of a colour frame cannot: the model's PHOG and the
+  // tracked box's are computed alike.
+  thread_local cv::Mat edges, gx, gy;
+  cv::Sobel(patch, gx, CV_16S, 1, 0, 3, 1.0, 0.0, cv::BORDER_REPLICATE | cv::BORDER_ISOLATED);
+  cv::Sobel(patch, gy, CV_16S, 0, 1, 3, 1.0, 0.0, cv::BORDER_REPLICATE | cv::BORDER_ISOLATED);
+  cv::Canny(gx, gy, edges, config.canny_low, config.canny_high);
 
   // Every edge pixel votes with its gradient magnitude into its orientation bin, in the cell that
   // holds it at each pyramid level (Bosch et al. 2007, sec. 2: level l has a 2^l x 2^l grid).
@@ -79,14 +75,15 @@ Result<Phog> compute_phog(const cv::Mat& gray_patch, const PhogConfig& config) {
   const int width = patch.cols, height = patch.rows;
   for (int y = 0; y < height; ++y) {
     const auto* edge_row = edges.ptr<std::uint8_t>(y);
-    const auto* gx_row = gx.ptr<float>(y);
-    const auto* gy_row = gy.ptr<float>(y);
+    const auto* gx_row = gx.ptr<std::int16_t>(y);
+    const auto* gy_row = gy.ptr<std::int16_t>(y);
     for (int x = 0; x < width; ++x) {
       if (edge_row[x] == 0) continue;
-      const float magnitude = std::hypot(gx_row[x], gy_row[x]);
+      const float dx = gx_row[x], dy = gy_row[x];
+      const float magnitude = std::sqrt(dx * dx + dy * dy);  // exact enough: whole numbers below 2^11
       if (!(magnitude > 0.0f)) continue;
       ++phog.edge_pixels;
-      const int bin = orientation_bin(orientation_deg(gx_row[x], gy_row[x], config.angle_range_deg), config);
+      const int bin = orientation_bin(orientation_deg(dx, dy, config.angle_range_deg), config);
       std::size_t level_offset = 0;
       for (int level = 0; level <= config.levels; ++level) {
         const int cells_per_side = 1 << level;
@@ -106,6 +103,29 @@ Result<Phog> compute_phog(const cv::Mat& gray_patch, const PhogConfig& config) {
   return phog;
 }
 
+// The size a patch of `size` is shrunk to: the longer side max_side_px, the same shape.
+cv::Size working_size(const cv::Size& size, const PhogConfig& config) {
+  const int longer = std::max(size.width, size.height);
+  if (config.max_side_px <= 0 || longer <= config.max_side_px) return size;
+  const double s = double(config.max_side_px) / longer;
+  return {std::max(kMinPatchSidePx, cvRound(size.width * s)), std::max(kMinPatchSidePx, cvRound(size.height * s))};
+}
+
+}  // namespace
+
+Result<Phog> compute_phog(const cv::Mat& gray_patch, const PhogConfig& config) {
+  if (gray_patch.empty() || gray_patch.type() != CV_8UC1) return Result<Phog>::error("PHOG needs an 8-bit grey patch");
+  if (gray_patch.cols < kMinPatchSidePx || gray_patch.rows < kMinPatchSidePx) {
+    return Result<Phog>::error("PHOG patch " + std::to_string(gray_patch.cols) + "x" +
+                               std::to_string(gray_patch.rows) + " is smaller than 4x4 pixels");
+  }
+  const cv::Size size = working_size(gray_patch.size(), config);
+  if (size == gray_patch.size()) return phog_of(gray_patch, config);
+  cv::Mat patch;
+  cv::resize(gray_patch, patch, size, 0, 0, cv::INTER_AREA);
+  return phog_of(patch, config);
+}
+
 Result<Phog> compute_phog(const cv::Mat& frame, const cv::Rect2d& roi, const PhogConfig& config) {
   if (Status s = check_frame(frame); !s) return s;
   const cv::Rect2d clipped = clip_to_image(roi, frame.size());
@@ -114,12 +134,21 @@ Result<Phog> compute_phog(const cv::Mat& frame, const cv::Rect2d& roi, const Pho
   if (inside.width < kMinPatchSidePx || inside.height < kMinPatchSidePx) {
     return Result<Phog>::error("PHOG ROI has less than 4x4 pixels inside the frame");
   }
-  // Only the ROI is converted to grey (DAT checks a box on every frame; the frame can be much
-  // larger). Grey conversion is per pixel, so this is the same as cropping the grey frame.
-  if (frame.type() == CV_8UC3) {
+  // DAT checks a box on every frame: an 8-bit grey or BGR ROI is shrunk straight from the frame
+  // (area averaging), and only the shrunk patch is made grey (per pixel and linear, so this is
+  // the grey ROI shrunk, up to the rounding). 0.1-0.2 ms less per frame for the engine's target
+  // than the grey ROI and OpenCV's general INTER_AREA.
+  if (frame.type() == CV_8UC3 || frame.type() == CV_8UC1) {
+    const cv::Size size = working_size(inside.size(), config);
+    cv::Mat patch = frame(inside);
+    if (size != inside.size()) {
+      const cv::Point2d centre{inside.x + 0.5 * (inside.width - 1), inside.y + 0.5 * (inside.height - 1)};
+      patch = detail::sample_window(frame, centre, inside.size(), size).pixels;
+    }
+    if (patch.channels() == 1) return phog_of(patch, config);
     cv::Mat gray;
-    cv::cvtColor(frame(inside), gray, cv::COLOR_BGR2GRAY);
-    return compute_phog(gray, config);
+    cv::cvtColor(patch, gray, cv::COLOR_BGR2GRAY);
+    return phog_of(gray, config);
   }
   const Result<cv::Mat> gray = to_gray8(frame);
   if (!gray) return gray.status();
