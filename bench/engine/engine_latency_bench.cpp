@@ -17,6 +17,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -67,18 +68,29 @@ std::string json(const Stats& s) {
 
 // The machine's own speed during the run: on this shared virtual machine the same binary's
 // tracker step took 1.4x longer at one hour than at another, the machine quiet both times
-// (docs/vision.md). A
-// fixed computation over 2 MB (a frame's worth of memory, as a tracker step touches; about 1 ms,
-// 1 % of a core) every 100 ms, timed: its median, p99 and max say how fast the machine was
-// while the latency was measured.
-std::vector<double> probe_machine(const std::stop_token& stop) {
+// (docs/vision.md). A fixed computation over 2 MB (a frame's worth of memory, as a tracker step
+// touches; about 1 ms, 1 % of a core) once per frame, timed: its median, p99 and max say how fast
+// the machine was while the latency was measured. It runs half a frame period after the newest
+// frame's command came in (`last_frame_ns`), between frames: a probe on its own 100 ms clock
+// drifts onto the frames' arrival and delays them (the first frames after the engage, where it
+// starts, were 5-12 ms late, docs/engine.md "Latency").
+std::vector<double> probe_machine(const std::stop_token& stop, const std::atomic<std::int64_t>& last_frame_ns,
+                                  std::chrono::nanoseconds frame_period) {
   std::vector<double> ms;
-  std::vector<float> v(std::size_t{1} << 19, 1.0F);
-  auto next = Clock::now();
+  std::vector<float> v(std::size_t{1} << 19, 1.0F);  // touched here, before the first frame is measured
   volatile float sink = 0;
+  std::int64_t probed_after = 0;
   while (!stop.stop_requested()) {
-    next += 100ms;
-    std::this_thread::sleep_until(next);
+    const std::int64_t frame = last_frame_ns.load();
+    if (frame == 0 || frame == probed_after) {  // no new frame yet: look again soon
+      std::this_thread::sleep_for(5ms);
+      continue;
+    }
+    probed_after = frame;
+    const std::int64_t at = frame + frame_period.count() / 2;
+    for (std::int64_t left = at - transport::now_ns(); left > 0 && !stop.stop_requested(); left = at - transport::now_ns()) {
+      std::this_thread::sleep_for(std::chrono::nanoseconds(std::min<std::int64_t>(left, 5'000'000)));  // stop within 5 ms
+    }
     const auto t0 = Clock::now();
     float s = 0;
     for (int pass = 0; pass < 3; ++pass) {
@@ -120,6 +132,15 @@ int main(int argc, char** argv) {
   app.add_flag("--lock-memory", lock_memory, "the engine's engine.lock_memory (mlockall, malloc keeping freed memory)");
   app.add_option("--engine", engine_bin, "superion-engine to measure (default: next to this program)");
   app.add_option("--sim", sim_bin, "superion-sim (default: next to this program)");
+  double settle_s = 2.0;
+  app.add_option("--settle", settle_s,
+                 "seconds the camera stream runs before the ROI is drawn (an operator takes seconds; the stream's first "
+                 "frames carry the transport's and the engine's start-up)")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 60.0));
+  std::string frames_csv;
+  app.add_option("--frames-csv", frames_csv,
+                 "also write every measured frame (stamp_ns, frame_to_command_ms, dat_ms, outside_dat_ms) to this CSV file");
   CLI11_PARSE(app, argc, argv);
   try {
     const std::filesystem::path bin = std::filesystem::read_symlink("/proc/self/exe").parent_path();
@@ -166,6 +187,12 @@ int main(int argc, char** argv) {
     };
     if (!commands.wait_for_readers(1, 30s)) throw std::runtime_error("the engine did not start (see " + work.string() + ")");
 
+    // The stream runs --settle seconds first (from the first truth frame on).
+    {
+      const auto first_frame_deadline = Clock::now() + 30s;
+      while (take_all(truth).empty() && Clock::now() < first_frame_deadline) truth.wait(200ms);
+      std::this_thread::sleep_for(std::chrono::duration<double>(settle_s));
+    }
     // The operator draws the ROI: the upright box of the true corners, on that frame.
     std::optional<msg::CommandAck> ack;
     for (int attempt = 0; attempt < 40 && !(ack && ack->accepted); ++attempt) {
@@ -199,7 +226,9 @@ int main(int argc, char** argv) {
     std::map<std::int64_t, std::pair<std::int64_t, std::int64_t>> command_at;  // frame stamp -> first IbvsState (written, received)
     std::size_t ticks = 0;
     std::vector<double> probe_ms;
-    std::jthread probe([&](const std::stop_token& stop) { probe_ms = probe_machine(stop); });  // joined on any exit
+    std::atomic<std::int64_t> last_frame_ns{0};  // receipt of the newest frame's IbvsState, for the probe's phase
+    const auto frame_period = std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::duration<double>(1.0 / camera_rate));
+    std::jthread probe([&](const std::stop_token& stop) { probe_ms = probe_machine(stop, last_frame_ns, frame_period); });  // joined on any exit
     const auto until = Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(duration_s));
     while (Clock::now() < until) {
       ibvs.wait(100ms);
@@ -212,7 +241,11 @@ int main(int argc, char** argv) {
         // The source timestamp is the engine's clock when it wrote the state, right after the
         // velocity command of that frame: frame -> command published. The receive time adds the
         // delivery to this process.
-        if (!command_at.emplace(stamp, std::make_pair(s.info.source_timestamp_ns, s.info.receive_timestamp_ns)).second) ++ticks;
+        if (!command_at.emplace(stamp, std::make_pair(s.info.source_timestamp_ns, s.info.receive_timestamp_ns)).second) {
+          ++ticks;
+        } else {
+          last_frame_ns = s.info.receive_timestamp_ns;
+        }
       }
     }
     probe.request_stop();
@@ -222,6 +255,12 @@ int main(int argc, char** argv) {
       dat_ms[transport::to_ns(s.data.header.stamp)] = s.data.processing_time_ms;
     }
     std::vector<double> latency_ms, received_ms, dat, outside_dat;
+    std::ofstream csv;
+    if (!frames_csv.empty()) {
+      csv.open(frames_csv);
+      if (!csv) throw std::runtime_error("cannot write " + frames_csv);
+      csv << "stamp_ns,frame_to_command_ms,dat_ms,outside_dat_ms\n";
+    }
     std::size_t frames = 0, tracked = 0;
     std::size_t before_engage = 0;
     for (const auto& [stamp, mode] : modes) {
@@ -238,16 +277,17 @@ int main(int argc, char** argv) {
         received_ms.push_back(static_cast<double>(it->second.second - stamp) / 1e6);
         // The rest of the path: the frame's transfer and copy, the IBVS step, the writes.
         outside_dat.push_back(latency_ms.back() - dat.back());
+        if (csv.is_open()) csv << fmt::format("{},{:.3f},{:.3f},{:.3f}\n", stamp, latency_ms.back(), dat.back(), outside_dat.back());
       }
     }
     std::cout << fmt::format(
-                     R"({{"tracker": "{}", "redetect_interval_frames": {}, "realtime_priority": {}, "lock_memory": {}, "camera_rate_hz": {}, "image": "640x480", "frames": {}, "tracked_frames": {}, )"
+                     R"({{"tracker": "{}", "redetect_interval_frames": {}, "realtime_priority": {}, "lock_memory": {}, "camera_rate_hz": {}, "settle_s": {}, "image": "640x480", "frames": {}, "tracked_frames": {}, )"
                      R"("tracked_frames_with_command": {}, "frame_to_command_ms": {}, "frame_to_command_received_ms": {}, "dat_processing_ms": {}, )"
                      R"("outside_dat_ms": {}, "repeat_steps": {}, "frames_before_engage_not_measured": {}, "machine_probe_ms": {}}})",
-                     tracker, redetect_interval, realtime_priority, lock_memory, camera_rate, frames, tracked, latency_ms.size(), json(stats_of(latency_ms)),
+                     tracker, redetect_interval, realtime_priority, lock_memory, camera_rate, settle_s, frames, tracked, latency_ms.size(), json(stats_of(latency_ms)),
                      json(stats_of(received_ms)), json(stats_of(dat)), json(stats_of(outside_dat)), ticks, before_engage, json(stats_of(probe_ms)))
               << std::endl;
-    std::filesystem::remove_all(work);
+    std::filesystem::remove_all(work);  // kept on an error: the children's logs are in it
     return latency_ms.empty() ? 1 : 0;
   } catch (const std::exception& e) {
     std::cerr << "bench-engine-latency: " << e.what() << "\n";
