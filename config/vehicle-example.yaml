@@ -10,6 +10,9 @@ engine:
   # Both need privileges (CAP_SYS_NICE, CAP_IPC_LOCK); without them the engine logs it and runs on.
   realtime_priority: 20
   lock_memory: true
+  # With the camera's driver in another process (camera source dds), pin both to the same core(s),
+  # e.g. cpu_affinity: [2, 3] here and `taskset -c 2,3` for the driver. Here the camera is read in
+  # the engine itself, so it is left to the kernel.
 auv:
   camera: {source: video, uri: "0", retry_s: 1.0, publish: true, topic: rt/superion/auv/camera/image}
   vehicle_interface:

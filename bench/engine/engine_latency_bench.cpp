@@ -11,6 +11,8 @@
 #include <CLI/CLI.hpp>
 #include <fcntl.h>
 #include <fmt/format.h>
+#include <fmt/ranges.h>
+#include <sched.h>
 #include <signal.h>
 #include <spawn.h>
 #include <sys/wait.h>
@@ -18,8 +20,10 @@
 
 #include <algorithm>
 #include <atomic>
+#include <cerrno>
 #include <chrono>
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -27,6 +31,7 @@
 #include <optional>
 #include <stop_token>
 #include <thread>
+#include <vector>
 
 #include "superion/common/logged_child.h"
 #include "superion/transport/participant.h"
@@ -138,6 +143,12 @@ int main(int argc, char** argv) {
                  "frames carry the transport's and the engine's start-up)")
       ->capture_default_str()
       ->check(CLI::Range(0.0, 60.0));
+  std::vector<int> cpus;
+  app.add_option("--cpus", cpus,
+                 "CPUs the simulator, the engine and this benchmark run on (comma-separated ids; default: anywhere). "
+                 "The camera's driver and the engine on one core: no frame handed across virtual CPUs")
+      ->delimiter(',')
+      ->check(CLI::Range(0, 1023));
   std::string frames_csv;
   app.add_option("--frames-csv", frames_csv,
                  "also write every measured frame (stamp_ns, frame_to_command_ms, dat_ms, outside_dat_ms) to this CSV file");
@@ -159,6 +170,14 @@ int main(int argc, char** argv) {
         realtime_priority > 0 ? fmt::format(", realtime_priority: {}", realtime_priority) : std::string{},
         lock_memory ? ", lock_memory: true" : "", tracker,
         redetect_interval);
+    if (!cpus.empty()) {  // before the children start: they inherit the set
+      cpu_set_t set;
+      CPU_ZERO(&set);
+      for (const int cpu : cpus) CPU_SET(cpu, &set);
+      if (sched_setaffinity(0, sizeof set, &set) != 0) {
+        throw std::runtime_error(fmt::format("--cpus {}: {}", fmt::join(cpus, ","), std::strerror(errno)));
+      }
+    }
     Child sim({sim_bin, "-d", std::to_string(domain), "--no-hrov", "--camera-rate", fmt::format("{}", camera_rate)},
               (work / "sim.log").string());
     Child engine({engine_bin, "-d", std::to_string(domain), "-c", config.string()}, (work / "engine.log").string());
@@ -281,10 +300,11 @@ int main(int argc, char** argv) {
       }
     }
     std::cout << fmt::format(
-                     R"({{"tracker": "{}", "redetect_interval_frames": {}, "realtime_priority": {}, "lock_memory": {}, "camera_rate_hz": {}, "settle_s": {}, "image": "640x480", "frames": {}, "tracked_frames": {}, )"
+                     R"({{"tracker": "{}", "redetect_interval_frames": {}, "realtime_priority": {}, "lock_memory": {}, "cpus": "{}", "camera_rate_hz": {}, "settle_s": {}, "image": "640x480", "frames": {}, "tracked_frames": {}, )"
                      R"("tracked_frames_with_command": {}, "frame_to_command_ms": {}, "frame_to_command_received_ms": {}, "dat_processing_ms": {}, )"
                      R"("outside_dat_ms": {}, "repeat_steps": {}, "frames_before_engage_not_measured": {}, "machine_probe_ms": {}}})",
-                     tracker, redetect_interval, realtime_priority, lock_memory, camera_rate, settle_s, frames, tracked, latency_ms.size(), json(stats_of(latency_ms)),
+                     tracker, redetect_interval, realtime_priority, lock_memory, cpus.empty() ? std::string{"any"} : fmt::format("{}", fmt::join(cpus, ",")),
+                     camera_rate, settle_s, frames, tracked, latency_ms.size(), json(stats_of(latency_ms)),
                      json(stats_of(received_ms)), json(stats_of(dat)), json(stats_of(outside_dat)), ticks, before_engage, json(stats_of(probe_ms)))
               << std::endl;
     std::filesystem::remove_all(work);  // kept on an error: the children's logs are in it

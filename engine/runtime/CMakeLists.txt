@@ -4,6 +4,7 @@ find_package(PCL REQUIRED COMPONENTS common)
 add_library(superion_runtime STATIC
   src/auv_pipeline.cpp
   src/bag_sources.cpp
+  src/cpu_affinity.cpp
   src/engine.cpp
   src/operator_guard.cpp
   src/engine_config.cpp

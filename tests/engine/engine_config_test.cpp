@@ -3,7 +3,13 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "superion/runtime/cpu_affinity.h"
 #include "superion/runtime/engine_config.h"
+
+#include <sched.h>
+
+#include <thread>
+#include <vector>
 
 namespace superion::runtime {
 namespace {
@@ -71,6 +77,38 @@ TEST(EngineConfig, TheVehicleExampleLoadsAndItsCalibrationReads) {
   ASSERT_TRUE(calibration) << calibration.error();
   EXPECT_TRUE(calibration.value().needs_rectification());
   EXPECT_TRUE(drivers::StereoCloudMaker::create(calibration.value(), c.hrov_config.cloud.stereo));
+}
+
+TEST(EngineConfig, CpuAffinityIsAListOfCpuIds) {
+  EXPECT_TRUE(parse_engine_config("engine: {roles: [auv]}\nauv: {}\n", "t.yaml", SUPERION_SOURCE_DIR).cpu_affinity.empty());
+  const EngineConfig c = parse_engine_config("engine: {roles: [auv], cpu_affinity: [0, 1]}\nauv: {}\n", "t.yaml", SUPERION_SOURCE_DIR);
+  EXPECT_EQ(c.cpu_affinity, (std::vector<int>{0, 1}));
+  for (const char* bad : {"cpu_affinity: 0", "cpu_affinity: []", "cpu_affinity: [-1]", "cpu_affinity: [1024]", "cpu_affinity: [one]"}) {
+    EXPECT_THAT(error_of(std::string{"engine: {roles: [auv], "} + bad + "}\nauv: {}\n"), HasSubstr("engine.cpu_affinity")) << bad;
+  }
+}
+
+TEST(CpuAffinity, PinsTheCallingThreadAndRefusesACpuTheMachineDoesNotHave) {
+  // On a thread of its own: the test process keeps its CPUs.
+  std::thread([] {
+    ASSERT_TRUE(pin_calling_thread({0}).is_ok());
+    cpu_set_t set;
+    CPU_ZERO(&set);
+    ASSERT_EQ(sched_getaffinity(0, sizeof set, &set), 0);
+    EXPECT_EQ(CPU_COUNT(&set), 1);
+    EXPECT_TRUE(CPU_ISSET(0, &set));
+    std::thread child([] {  // a thread started afterwards inherits the set
+      cpu_set_t inherited;
+      CPU_ZERO(&inherited);
+      ASSERT_EQ(sched_getaffinity(0, sizeof inherited, &inherited), 0);
+      EXPECT_EQ(CPU_COUNT(&inherited), 1);
+    });
+    child.join();
+    const Status missing = pin_calling_thread({0, 1000});
+    EXPECT_FALSE(missing.is_ok());
+    EXPECT_THAT(missing.message(), HasSubstr("CPU 1000 is not on this machine"));
+    EXPECT_TRUE(pin_calling_thread({}).is_ok());  // nothing to do
+  }).join();
 }
 
 }  // namespace

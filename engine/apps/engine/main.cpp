@@ -13,7 +13,10 @@
 #include <cerrno>
 #include <cstring>
 #include <iostream>
+#include <stdexcept>
+#include <string>
 
+#include "superion/runtime/cpu_affinity.h"
 #include "superion/runtime/engine.h"
 #include "superion/transport/dds_config.h"
 #include "superion/transport/participant.h"
@@ -43,6 +46,15 @@ int main(int argc, char** argv) {
       config.hrov = role == "hrov" || role == "both";
     }
     if (domain < 0) domain = superion::transport::default_domain_id();
+    if (!config.cpu_affinity.empty()) {
+      // Before any thread exists: every thread (DDS's, the pipelines') inherits the set.
+      if (const superion::Status s = superion::runtime::pin_calling_thread(config.cpu_affinity); !s) {
+        throw std::runtime_error(s.message());
+      }
+      std::string list;
+      for (const int cpu : config.cpu_affinity) list += (list.empty() ? "" : ",") + std::to_string(cpu);
+      spdlog::info("pinned to CPU(s) {}", list);
+    }
     if (config.lock_memory) {
       // Before any thread and any large allocation: malloc keeps what is freed (no trimming, no
       // blocks mapped and unmapped on their own), and every page stays resident.

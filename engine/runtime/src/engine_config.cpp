@@ -277,12 +277,26 @@ EngineConfig parse_engine_config(const std::string& yaml_text, const std::string
   EngineConfig c;
   if (const YAML::Node e = root["engine"]) {
     check_keys(e, source, "engine",
-               {"name", "roles", "heartbeat_rate_hz", "realtime_priority", "lock_memory", "operator_timeout_s", "max_commands_per_s"});
+               {"name", "roles", "heartbeat_rate_hz", "realtime_priority", "lock_memory", "cpu_affinity", "operator_timeout_s",
+                "max_commands_per_s"});
     c.operator_timeout_s = get<double>(e, "operator_timeout_s", c.operator_timeout_s, source, "engine");
     c.max_commands_per_s = get<double>(e, "max_commands_per_s", c.max_commands_per_s, source, "engine");
     c.realtime_priority = get<int>(e, "realtime_priority", c.realtime_priority, source, "engine");
     if (c.realtime_priority < 0 || c.realtime_priority > 99) fail(source, "engine.realtime_priority", "must be in [0, 99] (0: off)");
     c.lock_memory = get<bool>(e, "lock_memory", c.lock_memory, source, "engine");
+    if (const YAML::Node cpus = e["cpu_affinity"]) {
+      if (!cpus.IsSequence() || cpus.size() == 0) fail(source, "engine.cpu_affinity", "must be a non-empty list of CPU ids");
+      for (const auto& cpu : cpus) {
+        int id = -1;
+        try {
+          id = cpu.as<int>();
+        } catch (const YAML::Exception&) {
+          fail(source, "engine.cpu_affinity", "'" + cpu.as<std::string>("?") + "' is not a CPU id");
+        }
+        if (id < 0 || id > 1023) fail(source, "engine.cpu_affinity", std::to_string(id) + " is not in [0, 1023]");
+        c.cpu_affinity.push_back(id);
+      }
+    }
     c.name = get<std::string>(e, "name", c.name, source, "engine");
     c.heartbeat_rate_hz = get<double>(e, "heartbeat_rate_hz", c.heartbeat_rate_hz, source, "engine");
     if (e["roles"]) {

@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include "superion/drivers/stereo.h"
 #include "superion/recognition/recognizer_config.h"
@@ -97,6 +98,14 @@ struct EngineConfig {
   // p90 outside DAT in most runs, not in all). Memory freed stays with the process. Needs
   // CAP_IPC_LOCK or a large RLIMIT_MEMLOCK (a refusal is logged and the engine runs on).
   bool lock_memory = false;
+  // CPUs the engine runs on (all of its threads, DDS's included; superion-engine applies it before
+  // it creates any); empty: wherever the kernel puts them. Put the engine and its camera's driver
+  // on the same core(s): on the 2-vCPU development machine a frame handed from the driver to the
+  // engine across virtual CPUs was late by one or two steps of ~3 ms in stretches of many frames,
+  // and with both on one CPU the p99 frame -> command was within 10 ms in every run
+  // (docs/engine.md, "Latency"). Each id in [0, 1023]; one the machine does not have is refused at
+  // start.
+  std::vector<int> cpu_affinity;
   // Operator presence: a console that announces itself (superion-console's heartbeat) and engaged
   // servoing is supervised; when it is silent this long, servoing is disengaged (zero velocity).
   // 0: off. Scripts that send commands without a heartbeat are not supervised.
