@@ -9,7 +9,7 @@
 # sequences are looked for in DATA_DIR/vision/<name> and DATA_DIR/<name>. Without it the script
 # says so and exits 0. The evaluator is $SUPERION_BUILD_DIR/bin/superion-eval (default build/):
 # build it first (scripts/build.sh). Environment:
-#   TRACKERS   comma-separated (default dat,dat-struck,kcf,struck,opencv-kcf,opencv-csrt)
+#   TRACKERS   comma-separated (default dat,dat-struck,kcf,bacf,struck,opencv-kcf,opencv-csrt)
 #   PROTOCOL   ope (default), tre or sre: plot the plain runs or the robustness runs' mean curves
 #   EVAL_ARGS  more track options, e.g. "--degrade noise" or "--keep-freed-memory"
 #   OUTPUT     the PNG (default docs/img/tracking_success.png)
@@ -18,7 +18,7 @@ set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 build=${SUPERION_BUILD_DIR:-$root/build}
 eval_bin=$build/bin/superion-eval
-trackers=${TRACKERS:-dat,dat-struck,kcf,struck,opencv-kcf,opencv-csrt}
+trackers=${TRACKERS:-dat,dat-struck,kcf,bacf,struck,opencv-kcf,opencv-csrt}
 protocol=${PROTOCOL:-ope}
 output=${OUTPUT:-$root/docs/img/tracking_success.png}
 read -r -a extra <<<"${EVAL_ARGS:-}"

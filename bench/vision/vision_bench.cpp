@@ -13,9 +13,11 @@
 #endif
 #include <vector>
 
+#include "background_aware_filter.h"
 #include "superion/vision/baseline_detector.h"
 #include "superion/vision/detector.h"
 #include "superion/vision/homography.h"
+#include "superion/vision/correlation.h"
 #include "superion/vision/phog.h"
 #include "superion/vision/target_tracker.h"
 #include "superion/vision/tracker_factory.h"
@@ -144,6 +146,32 @@ void BM_Phog(benchmark::State& state) {
   const PhogConfig config;
   for (auto _ : state) benchmark::DoNotOptimize(compute_phog(frame, roi, config));
 }
+// The background-aware filter's learning step (ADMM with the default iterations) and its
+// detection, on the 32 x 32 cells x 34 channels of a ~100x100 target's window (padding 1.5).
+void BM_BackgroundAwareFilter(benchmark::State& state) {
+  const cv::Size cells{32, 32};
+  cv::RNG rng(5);
+  std::vector<cv::Mat> planes(34);
+  for (cv::Mat& p : planes) {
+    p.create(cells, CV_32F);
+    rng.fill(p, cv::RNG::UNIFORM, 0.0, 0.3);
+  }
+  detail::BackgroundAwareFilter filter;
+  filter.init(gaussian_labels(cells, 1.0), {10, 10, 13, 13});
+  std::vector<cv::Mat> spectra;
+  detail::BackgroundAwareFilter::transform(planes, cosine_window(cells), spectra);
+  filter.learn(spectra, 1.0);
+  const bool learn = state.range(0) == 1;
+  for (auto _ : state) {
+    if (learn) {
+      filter.learn(spectra, 0.02);
+    } else {
+      benchmark::DoNotOptimize(filter.response(spectra));
+    }
+  }
+}
+BENCHMARK(BM_BackgroundAwareFilter)->ArgName("learn")->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
+
 BENCHMARK(BM_Phog)->Arg(50)->Arg(100)->Arg(200)->Unit(benchmark::kMicrosecond);
 
 void BM_FitHomography(benchmark::State& state) {

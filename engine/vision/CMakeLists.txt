@@ -3,6 +3,7 @@
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs features2d flann calib3d tracking video)
 
 add_library(superion_vision STATIC
+  src/background_aware_filter.cpp
   src/baseline_detector.cpp
   src/color_histogram.cpp
   src/correlation.cpp

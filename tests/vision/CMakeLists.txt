@@ -2,6 +2,7 @@
 # (skipped without the data folder).
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
 add_executable(superion_vision_tests
+  background_aware_filter_test.cpp
   color_histogram_test.cpp
   correlation_test.cpp
   descriptor_index_test.cpp

@@ -164,7 +164,7 @@ TEST(KcfOptions, InterpolatedScalesFollowAGrowingAndShrinkingPatch) {
 std::vector<TrackerCase> all_cases() {
   std::vector<TrackerCase> cases;
   for (const std::string& name : tracker_names()) {
-    const bool scale = name == "kcf" || name == "opencv-csrt";
+    const bool scale = name == "kcf" || name == "bacf" || name == "opencv-csrt";
     cases.push_back({name, scale});
     cases.push_back({"dat-" + name, scale});
   }

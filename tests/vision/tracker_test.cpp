@@ -162,6 +162,18 @@ TEST(TrackerFactory, ValidateNamesTheKey) {
   o.kcf.lambda = std::nan("");
   EXPECT_NE(message(o).find("trackers.kcf.lambda"), std::string::npos) << message(o);
   o = TrackerOptions{};
+  o.bacf.background_aware.iterations = 0;
+  EXPECT_NE(message(o).find("trackers.bacf.background_aware.iterations"), std::string::npos) << message(o);
+  o = TrackerOptions{};
+  o.bacf.background_aware.max_penalty = 0.5 * o.bacf.background_aware.penalty;  // below the first penalty
+  EXPECT_NE(message(o).find("trackers.bacf.background_aware.max_penalty"), std::string::npos) << message(o);
+  o = TrackerOptions{};
+  o.bacf.background_aware.lambda = std::nan("");
+  EXPECT_NE(message(o).find("trackers.bacf.background_aware.lambda"), std::string::npos) << message(o);
+  o = TrackerOptions{};
+  o.bacf.filter = static_cast<TranslationFilter>(7);
+  EXPECT_NE(message(o).find("trackers.bacf.filter"), std::string::npos) << message(o);
+  o = TrackerOptions{};
   o.struck.budget = 1;
   EXPECT_NE(message(o).find("trackers.struck.budget"), std::string::npos) << message(o);
   o = TrackerOptions{};

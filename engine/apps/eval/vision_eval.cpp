@@ -213,8 +213,9 @@ class Dat final : public Method {
   bool verbose_ = true;
 };
 
-// "dat" is DAT with its default tracker (our KCF), "dat-<tracker>" DAT with that tracker (dat-kcf,
-// dat-struck, dat-opencv-kcf, dat-opencv-csrt), and a plain tracker name is that tracker alone.
+// "dat" is DAT with its default tracker (bacf: our KCF with the background-aware filter),
+// "dat-<tracker>" DAT with that tracker (dat-kcf, dat-bacf, dat-struck, dat-opencv-kcf,
+// dat-opencv-csrt), and a plain tracker name is that tracker alone.
 // verbose: DAT prints its start-up note (the robustness runs repeat the plain run's start quietly).
 std::unique_ptr<Method> make_method(const std::string& name, bool verbose = true) {
   if (name == "dat" || name.rfind("dat-", 0) == 0) {
@@ -835,7 +836,8 @@ void add_vision_commands(CLI::App& app) {
       ->required();
   track->add_option("--gt", track_args->groundtruth, "ground-truth file (default DIR/groundtruth_rect.txt)");
   track->add_option("--tracker", track_args->trackers,
-                    "tracker(s), repeat or comma-separate: dat (DAT with our KCF), dat-<tracker>, kcf, struck, opencv-kcf, opencv-csrt")
+                    "tracker(s), repeat or comma-separate: dat (DAT with bacf), dat-<tracker>, kcf, bacf (our KCF with the "
+                    "background-aware filter), struck, opencv-kcf, opencv-csrt")
       ->required();
   track->add_flag("--tre", track_args->tre,
                   "also OTB temporal robustness: runs from 0, 10 %, ..., 70 % of the sequence to its end (mean AUC)");

@@ -7,6 +7,7 @@
 #include <utility>
 #include <vector>
 
+#include "background_aware_filter.h"
 #include "color_histogram.h"
 #include "config_check.h"
 #include "image_window.h"
@@ -35,10 +36,13 @@ cv::Mat complex_divide(const cv::Mat& a, const cv::Mat& b) {
 class Kcf final : public Tracker {
  public:
   explicit Kcf(const KcfConfig& config)
-      : config_(config), scale_filter_(config_.scale, config_.use_color), histogram_(config_.color_histogram.bins) {
+      : config_(config),
+        background_aware_(config_.background_aware),
+        scale_filter_(config_.scale, config_.use_color),
+        histogram_(config_.color_histogram.bins) {
     config_.validate();
   }
-  [[nodiscard]] std::string_view name() const override { return "kcf"; }
+  [[nodiscard]] std::string_view name() const override { return background_aware() ? "bacf" : "kcf"; }
 
  protected:
   [[nodiscard]] Input input() const override {
@@ -63,12 +67,22 @@ class Kcf final : public Tracker {
     cosine_window_ = cosine_window(cells_);
     // Label std in cells (sec. 5.1; the reference code's output_sigma_factor * sqrt(prod(target)) / cell).
     const double sigma = config_.output_sigma_factor * std::sqrt(target_size_.area()) * to_template / cell;
-    cv::dft(gaussian_labels(cells_, sigma), labels_spectrum_, cv::DFT_COMPLEX_OUTPUT);
+    const cv::Mat labels = gaussian_labels(cells_, sigma);
     exclusion_radius_ = std::max(1, int(std::ceil(3.0 * sigma)));
 
     const Sample x = features(frame, centre_);
-    model_ = x.spectra;
-    alpha_spectrum_ = train(model_);
+    if (background_aware()) {
+      // The filter's support: the target's box in cells (at least one), centred in the window.
+      const cv::Size support{std::clamp(int(std::lround(target_size_.width * to_template / cell)), 1, cells_.width),
+                             std::clamp(int(std::lround(target_size_.height * to_template / cell)), 1, cells_.height)};
+      background_aware_.init(labels, {(cells_.width - support.width) / 2, (cells_.height - support.height) / 2,
+                                      support.width, support.height});
+      background_aware_.learn(spectra_, 1.0);
+    } else {
+      cv::dft(labels, labels_spectrum_, cv::DFT_COMPLEX_OUTPUT);
+      model_ = x.spectra;
+      alpha_spectrum_ = train(model_);
+    }
     histogram_.clear();
     if (config_.color_histogram.enabled) histogram_.learn(patch_, target_in_patch(x), 1.0);
     if (config_.scale.enabled) scale_filter_.init(frame, centre_, target_size_);
@@ -76,12 +90,18 @@ class Kcf final : public Tracker {
 
   TrackerUpdate do_update(const cv::Mat& frame) override {
     // 1. Detection (eq. 22): the response over all cyclic shifts of the window at the last
-    //    position, f(z) = F^-1(F(k^{xz}) . alpha^), and its peak, refined below a cell.
+    //    position, f(z) = F^-1(F(k^{xz}) . alpha^) (kernelized) or F^-1(sum_c conj(g^_c) . z^_c)
+    //    (background-aware), and its peak, refined below a cell.
     const Sample z = features(frame, centre_);
-    cv::Mat k_spectrum, response_spectrum, response;
-    cv::dft(gaussian_correlation(model_, z.spectra, config_.kernel_sigma), k_spectrum, cv::DFT_COMPLEX_OUTPUT);
-    cv::mulSpectrums(k_spectrum, alpha_spectrum_, response_spectrum, 0);
-    cv::idft(response_spectrum, response, cv::DFT_SCALE | cv::DFT_REAL_OUTPUT);
+    cv::Mat response;
+    if (background_aware()) {
+      response = background_aware_.response(spectra_);
+    } else {
+      cv::Mat k_spectrum, response_spectrum;
+      cv::dft(gaussian_correlation(model_, z.spectra, config_.kernel_sigma), k_spectrum, cv::DFT_COMPLEX_OUTPUT);
+      cv::mulSpectrums(k_spectrum, alpha_spectrum_, response_spectrum, 0);
+      cv::idft(response_spectrum, response, cv::DFT_SCALE | cv::DFT_REAL_OUTPUT);
+    }
     // With the colour model (Staple): the per-pixel foreground likelihood of the
     // same window, averaged over a box of the target's size at every cell shift of the response
     // (aligned with it: shift d moves the box by d cells from the window's centre), merged as
@@ -125,14 +145,20 @@ class Kcf final : public Tracker {
   [[nodiscard]] bool splits_learning() const override { return true; }
 
   // 3. Learning at the estimated position and scale: new coefficients (eq. 17), then linear
-  //    interpolation of the model and of the coefficients (sec. 5.4).
+  //    interpolation of the model and of the coefficients (sec. 5.4). The background-aware
+  //    filter interpolates the model's spectra and learns the filter from them (the paper's code).
   void do_learn() override {
     const cv::Mat frame = std::move(learn_frame_);
     learn_frame_.release();
     const Sample x = features(frame, centre_);
-    const cv::Mat alpha = train(x.spectra);
-    interpolate(model_, x.spectra, config_.interp_factor);
-    cv::addWeighted(alpha_spectrum_, 1.0 - config_.interp_factor, alpha, config_.interp_factor, 0.0, alpha_spectrum_);
+    if (background_aware()) {
+      background_aware_.learn(spectra_, config_.interp_factor);
+    } else {
+      const cv::Mat alpha = train(x.spectra);
+      interpolate(model_, x.spectra, config_.interp_factor);
+      cv::addWeighted(alpha_spectrum_, 1.0 - config_.interp_factor, alpha, config_.interp_factor, 0.0,
+                      alpha_spectrum_);
+    }
     if (config_.scale.enabled) scale_filter_.learn(frame, centre_, scale_);
     if (config_.color_histogram.enabled) {
       histogram_.learn(patch_, target_in_patch(x), config_.color_histogram.learning_rate);
@@ -141,20 +167,24 @@ class Kcf final : public Tracker {
 
   void do_reset() override {
     model_ = {};
+    background_aware_ = detail::BackgroundAwareFilter(config_.background_aware);
     alpha_spectrum_.release();
     histogram_.clear();
     learn_frame_.release();
   }
 
  private:
+  [[nodiscard]] bool background_aware() const { return config_.filter == TranslationFilter::background_aware; }
+
   struct Sample {
-    FeatureSpectra spectra;
+    FeatureSpectra spectra;  // kernelized filter only (the background-aware one's are in spectra_)
     cv::Point2d centre;  // frame px of the window actually sampled
     cv::Size2d window;
   };
 
   // fHOG of the window at `centre` (window_size_ x scale frame px, resampled to the template),
-  // times the cosine window, transformed.
+  // times the cosine window, transformed: CCS-packed for the kernelized filter (Sample::spectra),
+  // full complex spectra into spectra_ for the background-aware one.
   Sample features(const cv::Mat& frame, const cv::Point2d& centre) {
     const detail::ImageWindow w = detail::sample_window(
         frame, centre, {window_size_.width * scale_, window_size_.height * scale_}, patch_size_);
@@ -171,6 +201,10 @@ class Kcf final : public Tracker {
       // (Lab of the cell's mean colour: the cells are small, and it costs a 16th of the pixels.)
       detail::cell_means(w.pixels, config_.cell_size_px, cell_colors_);
       detail::append_lab_planes(cell_colors_, planes_);
+    }
+    if (background_aware()) {
+      detail::BackgroundAwareFilter::transform(planes_, cosine_window_, spectra_);
+      return {{}, w.centre, w.size};
     }
     return {to_spectra(planes_, cosine_window_), w.centre, w.size};
   }
@@ -194,6 +228,8 @@ class Kcf final : public Tracker {
   }
 
   KcfConfig config_;
+  detail::BackgroundAwareFilter background_aware_;
+  std::vector<cv::Mat> spectra_;  // the last sample's spectra, for the background-aware filter
   detail::ScaleFilter scale_filter_;
   detail::ColorHistogram histogram_;
   cv::Size2d target_size_;  // at init, frame px
@@ -233,6 +269,14 @@ void ScaleFilterConfig::validate(std::string_view prefix) const {
   detail::require_in_range(prefix, "max_scale", max_scale, 1.0, 100.0);
 }
 
+void BackgroundAwareConfig::validate(std::string_view prefix) const {
+  detail::require_above(prefix, "lambda", lambda, 0.0, 1e3);
+  detail::require_above(prefix, "penalty", penalty, 0.0, 1e3);
+  detail::require_in_range(prefix, "penalty_growth", penalty_growth, 1.0, 100.0);
+  detail::require_in_range(prefix, "max_penalty", max_penalty, penalty, 1e8);
+  detail::require_in_range(prefix, "iterations", iterations, 1, 20);
+}
+
 void KcfConfig::validate(std::string_view prefix) const {
   detail::require_in_range(prefix, "cell_size_px", cell_size_px, 1, 16);
   detail::require_in_range(prefix, "padding", padding, 0.0, 5.0);
@@ -241,6 +285,10 @@ void KcfConfig::validate(std::string_view prefix) const {
   detail::require_above(prefix, "lambda", lambda, 0.0, 1.0);
   detail::require_above(prefix, "interp_factor", interp_factor, 0.0, 1.0);
   detail::require_above(prefix, "output_sigma_factor", output_sigma_factor, 0.0, 1.0);
+  if (filter != TranslationFilter::kernelized && filter != TranslationFilter::background_aware) {
+    throw std::invalid_argument(detail::key_name(prefix, "filter") + " is not a known translation filter");
+  }
+  background_aware.validate(detail::key_name(prefix, "background_aware"));
   scale.validate(detail::key_name(prefix, "scale"));
   color_histogram.validate(detail::key_name(prefix, "color_histogram"));
 }
@@ -249,6 +297,13 @@ void ColorHistogramConfig::validate(std::string_view prefix) const {
   detail::require_in_range(prefix, "bins", bins, 2, 64);
   detail::require_in_range(prefix, "merge_factor", merge_factor, 0.0, 1.0);
   detail::require_above(prefix, "learning_rate", learning_rate, 0.0, 1.0);
+}
+
+KcfConfig bacf_config() {
+  KcfConfig c;
+  c.filter = TranslationFilter::background_aware;
+  c.color_histogram.merge_factor = 0.2;
+  return c;
 }
 
 std::unique_ptr<Tracker> make_kcf_tracker(const KcfConfig& config) { return std::make_unique<Kcf>(config); }

@@ -14,6 +14,7 @@ struct Entry {
 
 constexpr std::array kTrackers{
     Entry{"kcf", [](const TrackerOptions& o) { return make_kcf_tracker(o.kcf); }},
+    Entry{"bacf", [](const TrackerOptions& o) { return make_kcf_tracker(o.bacf); }},
     Entry{"struck", [](const TrackerOptions& o) { return make_struck_tracker(o.struck); }},
     Entry{"opencv-kcf", [](const TrackerOptions& o) { return make_opencv_kcf_tracker(o.opencv_kcf); }},
     Entry{"opencv-csrt", [](const TrackerOptions& o) { return make_opencv_csrt_tracker(o.opencv_csrt); }},
@@ -23,6 +24,7 @@ constexpr std::array kTrackers{
 
 void TrackerOptions::validate(std::string_view prefix) const {
   kcf.validate(detail::key_name(prefix, "kcf"));
+  bacf.validate(detail::key_name(prefix, "bacf"));
   struck.validate(detail::key_name(prefix, "struck"));
   opencv_kcf.validate(detail::key_name(prefix, "opencv_kcf"));
   opencv_csrt.validate(detail::key_name(prefix, "opencv_csrt"));

@@ -5,7 +5,9 @@
 // Tracking", BMVC 2014). Every update reports the response peak as its confidence and the
 // peak-to-sidelobe ratio (TrackerUpdate::psr), which DAT uses as a loss cue. Optionally merged with
 // Staple's colour-histogram score (Bertinetto et al., CVPR 2016) for the translation; the confidence
-// and the PSR are then the correlation response's, at the merged peak.
+// and the PSR are then the correlation response's, at the merged peak. The translation filter is
+// KCF's kernelized one or, as an option, a background-aware one (Kiani Galoogahi, Fagg, Lucey,
+// "Learning Background-Aware Correlation Filters for Visual Tracking", ICCV 2017).
 #include <memory>
 #include <string_view>
 
@@ -48,6 +50,28 @@ struct ColorHistogramConfig {
   void validate(std::string_view prefix = "color_histogram") const;
 };
 
+// The background-aware filter's ADMM (Kiani Galoogahi et al., ICCV 2017, sec. 3). The penalty mu
+// is given per window cell (the solver multiplies it by the window's cell count, the scale of the
+// unnormalised DFT's energies), so it does not depend on the window's size. The paper's values
+// except `penalty` (paper 1, measured worse here on both development sequences; docs/vision.md)
+// and `iterations` (paper 2).
+struct BackgroundAwareConfig {
+  double lambda = 0.01;          // ridge on the filter, (0, 1e3]
+  double penalty = 0.1;          // mu of the first iteration, (0, 1e3]
+  double penalty_growth = 10.0;  // beta: mu is multiplied by it after each iteration, [1, 100]
+  double max_penalty = 1e4;      // mu's bound, [penalty, 1e8]
+  int iterations = 3;            // ADMM iterations per learning step, [1, 20]
+
+  void validate(std::string_view prefix = "background_aware") const;
+};
+
+// The correlation filter that gives the translation.
+enum class TranslationFilter {
+  kernelized,        // Henriques et al.: Gaussian-kernel ridge regression over the whole window (KCF)
+  background_aware,  // Kiani Galoogahi et al.: linear, support = the target's box, learnt against
+                     // the window's background (BACF)
+};
+
 struct KcfConfig {  // defaults are the paper's HOG settings (TPAMI 2015, Table 1 / sec. 6)
   int cell_size_px = 4;              // fHOG cell side, in template pixels, [1, 16]
   double padding = 1.5;              // the window is (1 + padding) x the target, [0, 5]
@@ -61,12 +85,20 @@ struct KcfConfig {  // defaults are the paper's HOG settings (TPAMI 2015, Table 
   double output_sigma_factor = 0.1;  // label std = factor * sqrt(target area) / cell, (0, 1]
   // Three CIE Lab channels (cell means) beside the 31 fHOG ones; false: fHOG of grey only.
   bool use_color = true;
+  TranslationFilter filter = TranslationFilter::kernelized;
+  BackgroundAwareConfig background_aware{};  // used with filter = background_aware
   ScaleFilterConfig scale{};
   ColorHistogramConfig color_histogram{};
 
   void validate(std::string_view prefix = "kcf") const;
 };
 
+// Our KCF with the background-aware translation filter: the same features, scale filter and colour
+// model, the colour score merged with merge_factor 0.2 (the linear filter's response is on another
+// scale than the Gaussian kernel's; docs/vision.md). The tracker "bacf", DAT's default.
+KcfConfig bacf_config();
+
+// name() is "kcf" with the kernelized filter, "bacf" with the background-aware one.
 std::unique_ptr<Tracker> make_kcf_tracker(const KcfConfig& config = {});
 
 }  // namespace superion::vision

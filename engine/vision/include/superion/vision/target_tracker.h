@@ -38,7 +38,7 @@ std::string_view to_string(TrackMode mode);
 struct TargetTrackerConfig {
   TargetModelConfig model{};
   DetectorConfig detector{};
-  std::string tracker = "kcf";  // a name of tracker_names()
+  std::string tracker = "bacf";  // a name of tracker_names()
   // DAT has its own loss check, so OpenCV's KCF is let to carry on at lower correlation peaks than
   // its stand-alone default (0.5): below the threshold OpenCV's KCF stops moving and adapting.
   TrackerOptions trackers{.opencv_kcf = {.detect_threshold = 0.2}};

@@ -17,6 +17,7 @@ namespace superion::vision {
 
 struct TrackerOptions {
   KcfConfig kcf{};
+  KcfConfig bacf = bacf_config();  // our KCF with the background-aware translation filter
   StruckConfig struck{};
   OpenCvKcfConfig opencv_kcf{};
   OpenCvCsrtConfig opencv_csrt{};
@@ -25,7 +26,7 @@ struct TrackerOptions {
   void validate(std::string_view prefix = "trackers") const;
 };
 
-// The names make_tracker knows: "kcf", "struck", "opencv-kcf", "opencv-csrt".
+// The names make_tracker knows: "kcf", "bacf", "struck", "opencv-kcf", "opencv-csrt".
 std::vector<std::string> tracker_names();
 bool is_tracker_name(std::string_view name);
 
