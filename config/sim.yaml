@@ -8,7 +8,7 @@ auv:
   max_frame_age_s: 0.5
   preview: {rate_hz: 5, width_px: 320, jpeg_quality: 70}
   dat:
-    tracker: kcf             # our HOG+Lab KCF with scale estimation (docs/vision.md)
+    tracker: kcf             # our HOG+Lab KCF with scale estimation; here the servo settles closer than with bacf (docs/vision.md)
     phog_loss_threshold: 0.8
     working_scale: 1.0       # the simulated target is small at 3 m: SIFT on the full frame
   ibvs:

@@ -146,6 +146,7 @@ void BM_Phog(benchmark::State& state) {
   const PhogConfig config;
   for (auto _ : state) benchmark::DoNotOptimize(compute_phog(frame, roi, config));
 }
+
 // The background-aware filter's learning step (ADMM with the default iterations) and its
 // detection, on the 32 x 32 cells x 34 channels of a ~100x100 target's window (padding 1.5).
 void BM_BackgroundAwareFilter(benchmark::State& state) {
