@@ -18,15 +18,7 @@
 namespace superion::vision {
 namespace {
 
-std::vector<cv::Mat> random_planes(const cv::Size& size, int channels, std::uint64_t seed) {
-  cv::RNG rng(seed);
-  std::vector<cv::Mat> planes(static_cast<std::size_t>(channels));
-  for (cv::Mat& p : planes) {
-    p.create(size, CV_32F);
-    rng.fill(p, cv::RNG::UNIFORM, 0.0, 1.0);
-  }
-  return planes;
-}
+using testing::random_planes;
 
 // out(p + d) = in(p), cyclically.
 cv::Mat shifted(const cv::Mat& in, cv::Point d) {

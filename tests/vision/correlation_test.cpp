@@ -7,18 +7,12 @@
 #include <cmath>
 #include <vector>
 
+#include "synthetic_scene.h"
+
 namespace superion::vision {
 namespace {
 
-std::vector<cv::Mat> random_planes(const cv::Size& size, int channels, std::uint64_t seed) {
-  cv::RNG rng(seed);
-  std::vector<cv::Mat> planes(static_cast<std::size_t>(channels));
-  for (cv::Mat& p : planes) {
-    p.create(size, CV_32F);
-    rng.fill(p, cv::RNG::UNIFORM, 0.0, 1.0);
-  }
-  return planes;
-}
+using testing::random_planes;
 
 // k(d) = exp(-|x - z(. + d)|^2 / (sigma^2 N)) by summing over every cell of every channel, for every
 // cyclic shift d: the O(N^2) definition eq. 31 computes in O(N log N).

@@ -1,10 +1,12 @@
 #pragma once
 // Deterministic synthetic images for the vision tests and benchmarks: textured scenes that SIFT,
-// PHOG and the trackers can work on, and a target patch pasted into a background.
+// PHOG and the trackers can work on, a target patch pasted into a background, and random feature
+// maps for the correlation filters.
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include <cstdint>
+#include <vector>
 
 namespace superion::vision::testing {
 
@@ -39,6 +41,17 @@ inline cv::Mat paste(const cv::Mat& background, const cv::Mat& patch, const cv::
   const cv::Rect target = cv::Rect{top_left, patch.size()} & cv::Rect{0, 0, frame.cols, frame.rows};
   if (target.area() > 0) patch(cv::Rect{target.tl() - top_left, target.size()}).copyTo(frame(target));
   return frame;
+}
+
+// `channels` CV_32F planes of `size`, uniform in [0, 1). Same seed, same planes.
+inline std::vector<cv::Mat> random_planes(const cv::Size& size, int channels, std::uint64_t seed) {
+  cv::RNG rng(seed);
+  std::vector<cv::Mat> planes(static_cast<std::size_t>(channels));
+  for (cv::Mat& p : planes) {
+    p.create(size, CV_32F);
+    rng.fill(p, cv::RNG::UNIFORM, 0.0, 1.0);
+  }
+  return planes;
 }
 
 }  // namespace superion::vision::testing
