@@ -9,6 +9,7 @@
 #include <unistd.h>
 
 #include "recognition_test_support.h"
+#include "superion/recognition/mesh.h"
 #include "superion/recognition/ply_io.h"
 #include "superion/recognition/project_models.h"
 
@@ -133,6 +134,34 @@ TEST(ModelLibrary, BareCloudFilesAreViews) {
   write(dir / "garbage.pcd", "# .PCD v.7\nFIELDS x y\nnonsense\n");
   EXPECT_FALSE(load_model(dir / "garbage.pcd"));
   EXPECT_FALSE(load_model(dir / "absent.pcd"));
+  std::filesystem::remove_all(dir);
+}
+
+TEST(ModelLibrary, AMeshTooLargeToSampleIsRefusedBeforeSampling) {
+  // A fuzz find: a 4-vertex PLY whose triangles cover 49 m² asked for 2 million samples at 5 mm,
+  // and the model's k-d tree over them took longer than the fuzzer's 10 s.
+  const auto dir = temp_dir("large");
+  auto square = [](float side) {
+    Mesh m;
+    m.vertices = {{0, 0, 0}, {side, 0, 0}, {side, side, 0}, {0, side, 0}};
+    m.triangles = {{0, 1, 2}, {0, 2, 3}};
+    return m;
+  };
+  ASSERT_TRUE(write_ply(dir / "deck.ply", square(10.0F)));  // 100 m²: 4 million samples at 5 mm
+  const auto refused = load_model(dir / "deck.ply");
+  ASSERT_FALSE(refused);
+  EXPECT_NE(refused.error().find("sample_spacing_m"), std::string::npos) << refused.error();
+  EXPECT_NE(refused.error().find("100 m²"), std::string::npos) << refused.error();
+  // With metadata asking for a coarser spacing the same mesh is a model: 100 m² / (0.05 m)² = 40000.
+  write(dir / "deck.yaml", "id: deck\nfile: deck.ply\ndiameter_m: 14.15\nsample_spacing_m: 0.05\n");
+  const auto coarse = load_model(dir / "deck.yaml");
+  ASSERT_TRUE(coarse) << coarse.error();
+  EXPECT_NEAR(double(coarse.value().points().size()), 40000.0, 400.0);
+  // The project's own targets are far below the bound.
+  for (const ProjectModel& m : project_models()) {
+    const double samples = surface_area(m.mesh) / (m.info.sample_spacing_m * m.info.sample_spacing_m);
+    EXPECT_LT(samples, 0.25 * double(kMaxSurfaceSamples)) << m.info.id << ": " << surface_area(m.mesh) << " m²";
+  }
   std::filesystem::remove_all(dir);
 }
 

@@ -56,6 +56,17 @@ Result<TargetModel> model_from_geometry(ModelInfo info, const std::filesystem::p
     if (!mesh) return Result<TargetModel>::error(mesh.error());
     if (!mesh.value().triangles.empty()) {
       if (surface_from_file) info.surface = ModelSurface::closed;
+      // Refused before sampling: a large surface at a fine spacing would ask for more points than
+      // memory holds (and a k-d tree over them takes minutes), from a file of a few bytes.
+      const double area = surface_area(mesh.value());
+      const double expected = area / (info.sample_spacing_m * info.sample_spacing_m);
+      if (!(expected <= double(kMaxSurfaceSamples))) {
+        std::ostringstream why;
+        why << file.string() << ": the mesh's surface, " << area << " m², sampled every " << info.sample_spacing_m
+            << " m would give about " << std::llround(std::min(expected, 1e18)) << " points, more than the "
+            << kMaxSurfaceSamples << " a model may have (raise sample_spacing_m, or check the mesh's units)";
+        return Result<TargetModel>::error(why.str());
+      }
       SurfaceSamples samples = sample_surface(mesh.value(), info.sample_spacing_m, kSamplingSeed);
       return TargetModel::create(std::move(info), std::move(samples.points), std::move(samples.normals),
                                  std::move(mesh).value());
