@@ -138,7 +138,7 @@ TEST(ModelLibrary, BareCloudFilesAreViews) {
 }
 
 TEST(ModelLibrary, AMeshTooLargeToSampleIsRefusedBeforeSampling) {
-  // A fuzz find: a 4-vertex PLY whose triangles cover 49 m² asked for 2 million samples at 5 mm,
+  // A fuzz find: a 4-vertex PLY whose triangles cover 48.5 m² asked for 1.94 million samples at 5 mm,
   // and the model's k-d tree over them took longer than the fuzzer's 10 s.
   const auto dir = temp_dir("large");
   auto square = [](float side) {

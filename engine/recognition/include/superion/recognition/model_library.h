@@ -27,7 +27,7 @@ namespace superion::recognition {
 
 // A mesh is refused when area / sample_spacing_m² exceeds this: 5 m² at the default 5 mm. The
 // project's targets have 0.26–0.39 m², 10 000–16 000 samples. (It bounds the time of loading a
-// model too: its k-d tree over 2 million points took over 10 s in the fuzzing build.)
+// model too: its k-d tree over 1.9 million points took over 10 s in the fuzzing build.)
 inline constexpr std::size_t kMaxSurfaceSamples = 200'000;
 
 struct ModelMetadata {

@@ -53,8 +53,8 @@ struct ColorHistogramConfig {
 // The background-aware filter's ADMM (Kiani Galoogahi et al., ICCV 2017, sec. 3). The penalty mu
 // is given per window cell (the solver multiplies it by the window's cell count, the scale of the
 // unnormalised DFT's energies), so it does not depend on the window's size. The paper's values
-// except `penalty` (paper 1, measured worse here on both development sequences; docs/vision.md)
-// and `iterations` (paper 2).
+// except `penalty` (paper 1: on the development sequences' perturbed runs Crossing 0.64 against
+// 0.70, Bag about the same; docs/vision.md) and `iterations` (paper 2).
 struct BackgroundAwareConfig {
   double lambda = 0.01;          // ridge on the filter, (0, 1e3]
   double penalty = 0.1;          // mu of the first iteration, (0, 1e3]
