@@ -323,7 +323,9 @@ cv::Mat small_target_frame(const cv::Mat& background, const cv::Mat& patch, int 
 int tracked_frames_of_a_small_target(double phog_min_cell_px) {
   const cv::Mat background = testing::textured_image({320, 240}, 51);
   cv::Mat patch = testing::textured_image({8, 26}, 52, 8);
-  patch.convertTo(patch, CV_8UC3, 0.5, 60);  // low contrast, as a figure far away
+  // Low contrast, as a figure far away. (At 0.5 the tracker, since it enlarges small targets to a
+  // 64 px template, holds the box well enough that every level loses only 3 frames; at 0.4, 17.)
+  patch.convertTo(patch, CV_8UC3, 0.4, 60);
   TargetTrackerConfig c;
   c.phog_min_cell_px = phog_min_cell_px;
   TargetTracker dat(c);

@@ -161,6 +161,21 @@ TEST(KcfOptions, InterpolatedScalesFollowAGrowingAndShrinkingPatch) {
   EXPECT_GT(kcf_mean_iou(config, seq), 0.7);
 }
 
+// A small target (a 12 px patch: a 30 px window, 3x3 cells of 4 px over the target at its own
+// resolution) is worked on at min_template_size_px (64 px by default), so that fHOG has cells over
+// it. Measured: mean IoU 0.98 with both filters, 0.84 (kcf) and 0.89 (bacf) at its own resolution.
+TEST(KcfOptions, ASmallTargetIsEnlargedToTheMinimumTemplate) {
+  const Sequence seq = make_sequence([](int) { return 12.0; },
+                                     [](int k) { return cv::Point2d{120 + 1.7 * k, 100 + 0.8 * k + 4 * std::sin(k / 4.0)}; }, false);
+  for (const KcfConfig& config : {KcfConfig{}, bacf_config()}) {
+    KcfConfig own_resolution = config;
+    own_resolution.min_template_size_px = 16.0;  // below the 30 px window: not enlarged
+    const double enlarged = kcf_mean_iou(config, seq), own = kcf_mean_iou(own_resolution, seq);
+    EXPECT_GT(enlarged, 0.95) << int(config.filter);
+    EXPECT_GT(enlarged - own, 0.05) << int(config.filter) << ": " << own;
+  }
+}
+
 std::vector<TrackerCase> all_cases() {
   std::vector<TrackerCase> cases;
   for (const std::string& name : tracker_names()) {

@@ -174,6 +174,9 @@ TEST(TrackerFactory, ValidateNamesTheKey) {
   o.bacf.filter = static_cast<TranslationFilter>(7);
   EXPECT_NE(message(o).find("trackers.bacf.filter"), std::string::npos) << message(o);
   o = TrackerOptions{};
+  o.kcf.min_template_size_px = 200.0;  // above template_size_px (128)
+  EXPECT_NE(message(o).find("trackers.kcf.min_template_size_px"), std::string::npos) << message(o);
+  o = TrackerOptions{};
   o.struck.budget = 1;
   EXPECT_NE(message(o).find("trackers.struck.budget"), std::string::npos) << message(o);
   o = TrackerOptions{};

@@ -54,11 +54,12 @@ class Kcf final : public Tracker {
     target_size_ = box.size();
     centre_ = {box.x + 0.5 * box.width - 0.5, box.y + 0.5 * box.height - 0.5};  // pixel-centre coordinates
     scale_ = 1.0;
-    // Template: the padded window, shrunk so that sqrt(area) <= template_size_px (never enlarged:
-    // a small target is worked on at its own resolution, so the cost follows the target's size and
-    // upsampling adds no information), in cells rounded up to sizes the DFT is fast for.
+    // Template: the padded window, shrunk so that sqrt(area) <= template_size_px or enlarged so
+    // that sqrt(area) >= min_template_size_px (between the two it is worked on at its own
+    // resolution, so the cost follows the target's size), in cells rounded up to sizes the DFT is
+    // fast for.
     const cv::Size2d window{target_size_.width * (1.0 + config_.padding), target_size_.height * (1.0 + config_.padding)};
-    const double to_template = std::min(1.0, config_.template_size_px / std::sqrt(window.area()));
+    const double to_template = template_scale(std::sqrt(window.area()));
     cells_ = {cv::getOptimalDFTSize(std::max(2, int(std::ceil(window.width * to_template / cell)))),
               cv::getOptimalDFTSize(std::max(2, int(std::ceil(window.height * to_template / cell))))};
     patch_size_ = {cells_.width * cell, cells_.height * cell};
@@ -219,6 +220,15 @@ class Kcf final : public Tracker {
     return {c.x + 0.5 - 0.5 * size.width, c.y + 0.5 - 0.5 * size.height, size.width, size.height};
   }
 
+  // Frame px to template px for a window of sqrt(area) `side` frame px: shrunk to
+  // template_size_px when larger, enlarged to min_template_size_px when smaller (fHOG needs enough
+  // cells over a small target: at 4 px cells an 8x25 px target would cover 2x6), else 1.
+  [[nodiscard]] double template_scale(double side) const {
+    if (side > config_.template_size_px) return config_.template_size_px / side;
+    if (side < config_.min_template_size_px) return config_.min_template_size_px / side;
+    return 1.0;
+  }
+
   // Kernel ridge regression in the Fourier domain: alpha^ = y^ / (k^{xx} + lambda) (eq. 17).
   cv::Mat train(const FeatureSpectra& x) const {
     cv::Mat k_spectrum;
@@ -281,6 +291,7 @@ void KcfConfig::validate(std::string_view prefix) const {
   detail::require_in_range(prefix, "cell_size_px", cell_size_px, 1, 16);
   detail::require_in_range(prefix, "padding", padding, 0.0, 5.0);
   detail::require_in_range(prefix, "template_size_px", template_size_px, 32.0, 512.0);
+  detail::require_in_range(prefix, "min_template_size_px", min_template_size_px, 16.0, template_size_px);
   detail::require_above(prefix, "kernel_sigma", kernel_sigma, 0.0, 10.0);
   detail::require_above(prefix, "lambda", lambda, 0.0, 1.0);
   detail::require_above(prefix, "interp_factor", interp_factor, 0.0, 1.0);

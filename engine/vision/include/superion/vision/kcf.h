@@ -75,10 +75,13 @@ enum class TranslationFilter {
 struct KcfConfig {  // defaults are the paper's HOG settings (TPAMI 2015, Table 1 / sec. 6)
   int cell_size_px = 4;              // fHOG cell side, in template pixels, [1, 16]
   double padding = 1.5;              // the window is (1 + padding) x the target, [0, 5]
-  // Template: a window larger than this (sqrt of its area, frame px) is shrunk to it, a smaller
-  // one kept at its own resolution, then cut into cells. Bounds the cost per frame for a large
-  // target; a small target costs less. [32, 512]
+  // Template: a window larger than this (sqrt of its area, frame px) is shrunk to it, then cut
+  // into cells. Bounds the cost per frame for a large target. [32, 512]
   double template_size_px = 128.0;
+  // A window smaller than this is enlarged to it; between the two bounds it is kept at its own
+  // resolution (a small target costs less). fHOG needs cells over the target: a target of 8x25 px
+  // (Crossing at half resolution) covers 2x6 cells at its own resolution. [16, template_size_px]
+  double min_template_size_px = 64.0;
   double kernel_sigma = 0.5;         // Gaussian kernel bandwidth (eq. 31), (0, 10]
   double lambda = 1e-4;              // ridge regularisation (eq. 17), (0, 1]
   double interp_factor = 0.02;       // linear interpolation of model and coefficients, (0, 1]
