@@ -3,7 +3,10 @@
 #include <gtest/gtest.h>
 #include <opencv2/imgproc.hpp>
 
+#include <cmath>
 #include <numeric>
+
+#include "synthetic_scene.h"
 
 namespace superion::vision {
 namespace {
@@ -143,6 +146,35 @@ TEST(Phog, TheRoiOfAGreyOrAColourFrameSeesNothingAroundIt) {
   }
 }
 
+// The same texture at its contrast (grey-level std 40) and at a quarter of it, as through turbid
+// water: with thresholds that follow the contrast the dim view keeps nearly all its edges and its
+// PHOG (measured: 92 % of the edges, distance 0.010); with fixed thresholds it keeps about a third
+// and its PHOG moves away (0.155).
+TEST(Phog, ADimViewKeepsItsEdgesWhenTheThresholdsFollowTheContrast) {
+  cv::Mat noise(96, 96, CV_32F);
+  cv::RNG rng(61);
+  rng.fill(noise, cv::RNG::NORMAL, 0.0, 1.0);
+  cv::GaussianBlur(noise, noise, {0, 0}, 3.0);
+  cv::Scalar mean, stddev;
+  cv::meanStdDev(noise, mean, stddev);
+  cv::Mat patch, dim;
+  noise.convertTo(patch, CV_8U, 40.0 / stddev[0], 128.0);
+  cv::meanStdDev(patch, mean, stddev);
+  ASSERT_GT(stddev[0], PhogConfig{}.contrast_reference);  // the full view keeps the fixed thresholds
+  patch.convertTo(dim, CV_8U, 0.25, 96.0);
+
+  const Result<Phog> full = compute_phog(patch, PhogConfig{}), adapted = compute_phog(dim, PhogConfig{});
+  PhogConfig fixed_thresholds;
+  fixed_thresholds.contrast_reference = 0.0;
+  const Result<Phog> fixed = compute_phog(dim, fixed_thresholds);
+  ASSERT_TRUE(full.is_ok() && adapted.is_ok() && fixed.is_ok());
+  ASSERT_GT(full.value().edge_pixels, 1000);
+  EXPECT_GT(adapted.value().edge_pixels, 0.85 * full.value().edge_pixels);
+  EXPECT_LT(chi_square_distance(adapted.value().histogram, full.value().histogram), 0.03);
+  EXPECT_LT(fixed.value().edge_pixels, 0.5 * full.value().edge_pixels);
+  EXPECT_GT(chi_square_distance(fixed.value().histogram, full.value().histogram), 0.1);
+}
+
 TEST(Phog, ValidateNamesTheKey) {
   PhogConfig c;
   c.bins = 0;
@@ -158,6 +190,19 @@ TEST(Phog, ValidateNamesTheKey) {
   c = PhogConfig{};
   c.canny_high = c.canny_low / 2;
   EXPECT_THROW(c.validate(), std::invalid_argument);
+  for (const double bad : {-1.0, 200.0, std::nan("")}) {
+    c = PhogConfig{};
+    c.contrast_reference = bad;
+    EXPECT_THROW(c.validate(), std::invalid_argument) << bad;
+  }
+  c = PhogConfig{};
+  c.min_threshold_scale = 0.0;
+  try {
+    c.validate();
+    ADD_FAILURE() << "no exception";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("phog.min_threshold_scale"), std::string::npos) << e.what();
+  }
   EXPECT_NO_THROW(PhogConfig{}.validate());
 }
 

@@ -44,6 +44,8 @@ void PhogConfig::validate(std::string_view prefix) const {
   detail::require_in_range(prefix, "levels", levels, 0, 4);
   detail::require_above(prefix, "canny_low", canny_low, 0.0, 1000.0);
   detail::require_in_range(prefix, "canny_high", canny_high, canny_low, 1000.0);
+  detail::require_in_range(prefix, "contrast_reference", contrast_reference, 0.0, 128.0);
+  detail::require_above(prefix, "min_threshold_scale", min_threshold_scale, 0.0, 1.0);
   if (max_side_px != 0) detail::require_in_range(prefix, "max_side_px", max_side_px, 8, 4096);
 }
 
@@ -66,7 +68,15 @@ Phog phog_of(const cv::Mat& patch, const PhogConfig& config) {
   thread_local cv::Mat edges, gx, gy;
   cv::Sobel(patch, gx, CV_16S, 1, 0, 3, 1.0, 0.0, cv::BORDER_REPLICATE | cv::BORDER_ISOLATED);
   cv::Sobel(patch, gy, CV_16S, 0, 1, 3, 1.0, 0.0, cv::BORDER_REPLICATE | cv::BORDER_ISOLATED);
-  cv::Canny(gx, gy, edges, config.canny_low, config.canny_high);
+  // Canny's thresholds follow the patch's contrast below contrast_reference: the same target seen
+  // darker (less light, more water between) keeps its edges instead of losing the weaker ones.
+  double threshold_scale = 1.0;
+  if (config.contrast_reference > 0.0) {
+    cv::Scalar mean, stddev;
+    cv::meanStdDev(patch, mean, stddev);
+    threshold_scale = std::clamp(stddev[0] / config.contrast_reference, config.min_threshold_scale, 1.0);
+  }
+  cv::Canny(gx, gy, edges, config.canny_low * threshold_scale, config.canny_high * threshold_scale);
 
   // Every edge pixel votes with its gradient magnitude into its orientation bin, in the cell that
   // holds it at each pyramid level (Bosch et al. 2007, sec. 2: level l has a 2^l x 2^l grid).

@@ -23,6 +23,12 @@ struct PhogConfig {
   int levels = 2;                   // pyramid levels 0..levels, level l has 4^l cells; [0, 4]
   double canny_low = 20.0;          // Canny hysteresis thresholds on 8-bit grey, (0, 1000]
   double canny_high = 60.0;         // >= canny_low
+  // A patch whose grey-level standard deviation sigma is below this has both thresholds scaled by
+  // max(min_threshold_scale, sigma / contrast_reference), so that a darker or hazier view of the
+  // same target gives the same edges (with fixed thresholds a view at half contrast loses its
+  // weaker edges, and its PHOG moves away from the model's). [0, 128]; 0: fixed thresholds.
+  double contrast_reference = 32.0;
+  double min_threshold_scale = 0.25;  // (0, 1]: a nearly flat patch does not turn its noise into edges
   int max_side_px = 128;            // larger ROIs are shrunk to this longer side first; 0 = never
 
   // Throws std::invalid_argument naming the bad key ("<prefix>.bins", ...).
