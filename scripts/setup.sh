@@ -14,7 +14,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   libncurses-dev libyaml-cpp-dev libsqlite3-dev sqlite3 libzstd-dev
   libcli11-dev libspdlog-dev libfmt-dev
-  iproute2 tmux openssl
+  iproute2 tmux openssl jq
 )
 
 # The fuzzers need clang and libclang_rt.fuzzer (docs/hardening.md); llvm-symbolizer names frames.

@@ -154,6 +154,15 @@ TEST(ColorHistogram, OptionsAreValidatedByName) {
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("trackers.kcf.color_histogram.learning_rate"), std::string::npos) << e.what();
   }
+  c = {};
+  c.color_scale.min_log_ratio = 1.0;  // beyond the search: 25 x log(1.03) = 0.74
+  EXPECT_NE(message(c).find("kcf.color_scale.min_log_ratio"), std::string::npos) << message(c);
+  c = {};
+  c.color_scale.frames = 0;
+  EXPECT_NE(message(c).find("kcf.color_scale.frames"), std::string::npos) << message(c);
+  c = {};
+  c.color_scale.pull = std::nan("");
+  EXPECT_NE(message(c).find("kcf.color_scale.pull"), std::string::npos) << message(c);
   KcfConfig bad;
   bad.color_histogram.bins = 0;
   EXPECT_THROW(make_kcf_tracker(bad), std::invalid_argument);
@@ -178,6 +187,48 @@ TEST(ColorHistogram, ColourAloneFollowsAMovingColouredSquare) {
     worst = std::min(worst, iou(u.value().box, cv::Rect2d{cv::Point2d(at(k)), cv::Size2d{30, 30}}));
   }
   EXPECT_GT(worst, 0.75);
+}
+
+// The colour scale rescue's search: the box whose mean most exceeds its ring's is the square's.
+TEST(ColorHistogram, BestBoxFactorFindsTheSizeOfABrightSquare) {
+  cv::Mat map(128, 128, CV_32F, cv::Scalar(0.1));
+  map(cv::Rect{49, 49, 30, 30}).setTo(0.9);  // 30 px, centred at 63.5 (pixel-centre coordinates)
+  const cv::Point2d centre{63.5, 63.5};
+  for (const double side : {60.0, 20.0, 30.0}) {
+    const double factor = detail::best_box_factor(map, centre, {side, side}, 25, 1.03);
+    EXPECT_NEAR(factor * side, 30.0, 1.5) << side;
+  }
+  const cv::Mat flat(128, 128, CV_32F, cv::Scalar(0.5));
+  EXPECT_EQ(detail::best_box_factor(flat, centre, {40, 40}, 25, 1.03), 1.0);
+}
+
+// A red target on a green background that suddenly takes under half its size, with a new texture
+// (a deforming bag): the scale filter, which matches appearance, stays near the old size; the
+// colour scale rescue brings the box down to the target.
+TEST(ColorHistogram, TheColourScaleRescueFollowsATargetThatChangesShape) {
+  const cv::Mat before = coloured_scene({260, 220}, {106, 86}, 48, 300);  // centred at (129.5, 109.5)
+  const cv::Mat after = coloured_scene({260, 220}, {120, 100}, 20, 300);  // the same background
+  const cv::Rect2d target{120, 100, 20, 20};
+  double side[2] = {0.0, 0.0}, overlap[2] = {0.0, 0.0};
+  for (const bool rescue : {true, false}) {
+    KcfConfig config = bacf_config();
+    config.color_scale.enabled = rescue;
+    std::unique_ptr<Tracker> tracker = make_kcf_tracker(config);
+    ASSERT_TRUE(tracker->init(before, cv::Rect2d{106, 86, 48, 48}).is_ok());
+    cv::Rect2d box;
+    for (int k = 1; k <= 40; ++k) {
+      const Result<TrackerUpdate> u = tracker->update(k < 5 ? before : after);
+      ASSERT_TRUE(u.is_ok()) << u.error();
+      box = u.value().box;
+    }
+    side[rescue ? 0 : 1] = std::sqrt(box.area());
+    overlap[rescue ? 0 : 1] = iou(box, target);
+  }
+  // Measured: 35.8 px (IoU 0.31) with the rescue, 48.0 px (0.17) without. The rescue stops once the
+  // colour's size is within exp(min_log_ratio) = 1.9x of the box: it undoes a gross error only.
+  EXPECT_LT(side[0], 40.0);
+  EXPECT_GT(side[1], 44.0);
+  EXPECT_GT(overlap[0], overlap[1] + 0.1);
 }
 
 // merge_factor 0 computes the histogram but leaves the correlation filter's result unchanged.

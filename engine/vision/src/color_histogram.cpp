@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <optional>
 
 namespace superion::vision::detail {
 namespace {
@@ -136,6 +137,41 @@ cv::Mat box_mean_scores(const cv::Mat& map, const cv::Point2d& centre, const cv:
     }
   }
   return scores;
+}
+
+double best_box_factor(const cv::Mat& map, const cv::Point2d& centre, const cv::Size2d& size, int steps, double step) {
+  CV_Assert(map.type() == CV_32F && !map.empty() && steps >= 0 && step > 1.0);
+  cv::Mat integral;
+  cv::integral(map, integral, CV_64F);
+  // Sum and pixel count of the box of w x h px centred at `centre`, clipped to the map.
+  auto box_sum = [&](double w, double h, double& count) {
+    const int x0 = std::clamp(int(std::lround(centre.x + 0.5 - 0.5 * w)), 0, map.cols);
+    const int x1 = std::clamp(int(std::lround(centre.x + 0.5 + 0.5 * w)), 0, map.cols);
+    const int y0 = std::clamp(int(std::lround(centre.y + 0.5 - 0.5 * h)), 0, map.rows);
+    const int y1 = std::clamp(int(std::lround(centre.y + 0.5 + 0.5 * h)), 0, map.rows);
+    count = double(x1 - x0) * double(y1 - y0);
+    return integral.at<double>(y1, x1) - integral.at<double>(y0, x1) - integral.at<double>(y1, x0) +
+           integral.at<double>(y0, x0);
+  };
+  auto contrast = [&](double factor) -> std::optional<double> {
+    const double w = size.width * factor, h = size.height * factor, grow = 0.5 * (w + h);
+    double inner_count = 0.0, outer_count = 0.0;
+    const double inner = box_sum(w, h, inner_count), outer = box_sum(w + grow, h + grow, outer_count);
+    if (inner_count < 1.0 || outer_count - inner_count < 1.0) return std::nullopt;
+    return inner / inner_count - (outer - inner) / (outer_count - inner_count);
+  };
+  double best = 1.0;
+  std::optional<double> best_contrast = contrast(1.0);
+  for (int k = -steps; k <= steps; ++k) {
+    if (k == 0) continue;
+    const double factor = std::pow(step, k);
+    const std::optional<double> c = contrast(factor);
+    if (c && (!best_contrast || *c > *best_contrast)) {
+      best_contrast = c;
+      best = factor;
+    }
+  }
+  return best;
 }
 
 }  // namespace superion::vision::detail

@@ -57,4 +57,11 @@ class ColorHistogram {
 cv::Mat box_mean_scores(const cv::Mat& map, const cv::Point2d& centre, const cv::Size2d& box, int cell_px,
                         const cv::Size& cells);
 
+// The factor f = step^k, |k| <= steps, for which a box of f x `size` px centred at `centre`
+// (pixel-centre coordinates) has the largest mean of `map` (CV_32F) minus the mean over the ring
+// around it: the box grown by (w + h) / 2 on each axis, less the box, both clipped to the map. A
+// factor whose box or ring has no pixel in the map does not count; ties, and a map without
+// contrast, keep 1.
+double best_box_factor(const cv::Mat& map, const cv::Point2d& centre, const cv::Size2d& size, int steps, double step);
+
 }  // namespace superion::vision::detail

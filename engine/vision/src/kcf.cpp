@@ -85,6 +85,7 @@ class Kcf final : public Tracker {
       alpha_spectrum_ = train(model_);
     }
     histogram_.clear();
+    log_factors_.clear();
     if (config_.color_histogram.enabled) histogram_.learn(patch_, target_in_patch(x), 1.0);
     if (config_.scale.enabled) scale_filter_.init(frame, centre_, target_size_);
   }
@@ -130,8 +131,12 @@ class Kcf final : public Tracker {
     centre_ = {std::clamp(z.centre.x + peak.shift.x * px_per_cell_x, 0.0, double(frame.cols - 1)),
                std::clamp(z.centre.y + peak.shift.y * px_per_cell_y, 0.0, double(frame.rows - 1))};
 
-    // 2. Scale (DSST) at the new position.
-    if (config_.scale.enabled) scale_ = scale_filter_.estimate(frame, centre_, scale_);
+    // 2. Scale (DSST) at the new position, and the colour model's rescue for a target that
+    //    changes its shape.
+    if (config_.scale.enabled) {
+      scale_ = scale_filter_.estimate(frame, centre_, scale_);
+      if (config_.color_scale.enabled && config_.color_histogram.enabled && !histogram_.empty()) rescue_scale(z);
+    }
 
     TrackerUpdate result;
     const cv::Size2d size{target_size_.width * scale_, target_size_.height * scale_};
@@ -171,6 +176,7 @@ class Kcf final : public Tracker {
     background_aware_ = detail::BackgroundAwareFilter(config_.background_aware);
     alpha_spectrum_.release();
     histogram_.clear();
+    log_factors_.clear();
     learn_frame_.release();
   }
 
@@ -220,6 +226,27 @@ class Kcf final : public Tracker {
     return {c.x + 0.5 - 0.5 * size.width, c.y + 0.5 - 0.5 * size.height, size.width, size.height};
   }
 
+  // The colour scale rescue (ColorScaleConfig): the box factor the likelihood of the last window
+  // (likelihood_, of z's patch) prefers at the new centre and scale, the median of the last
+  // `frames` of them in log, and a pull towards it when that is beyond min_log_ratio.
+  void rescue_scale(const Sample& z) {
+    const ColorScaleConfig& c = config_.color_scale;
+    const double fx = patch_size_.width / z.window.width, fy = patch_size_.height / z.window.height;
+    const cv::Point2d centre{0.5 * (patch_size_.width - 1) + (centre_.x - z.centre.x) * fx,
+                             0.5 * (patch_size_.height - 1) + (centre_.y - z.centre.y) * fy};
+    const cv::Size2d size{target_size_.width * scale_ * fx, target_size_.height * scale_ * fy};
+    log_factors_.push_back(std::log(detail::best_box_factor(likelihood_, centre, size, c.search_steps, c.step)));
+    if (int(log_factors_.size()) > c.frames) log_factors_.erase(log_factors_.begin());
+    if (int(log_factors_.size()) < c.frames) return;
+    std::vector<double> sorted = log_factors_;
+    const auto middle = sorted.begin() + std::ptrdiff_t(sorted.size() / 2);
+    std::nth_element(sorted.begin(), middle, sorted.end());
+    if (std::abs(*middle) > c.min_log_ratio) {
+      scale_ = scale_filter_.clamp(scale_ * std::exp(c.pull * *middle));
+      log_factors_.clear();
+    }
+  }
+
   // Frame px to template px for a window of sqrt(area) `side` frame px: shrunk to
   // template_size_px when larger, enlarged to min_template_size_px when smaller (fHOG needs enough
   // cells over a small target: at 4 px cells an 8x25 px target would cover 2x6), else 1.
@@ -255,6 +282,7 @@ class Kcf final : public Tracker {
   cv::Mat patch_;                // the last sampled window (template px, 8-bit), for the histogram
   cv::Mat likelihood_, merged_;  // reused buffers
   cv::Mat learn_frame_;  // the estimated frame until do_learn
+  std::vector<double> log_factors_;  // the colour scale rescue's last factors, log
 };
 
 }  // namespace
@@ -302,6 +330,15 @@ void KcfConfig::validate(std::string_view prefix) const {
   background_aware.validate(detail::key_name(prefix, "background_aware"));
   scale.validate(detail::key_name(prefix, "scale"));
   color_histogram.validate(detail::key_name(prefix, "color_histogram"));
+  color_scale.validate(detail::key_name(prefix, "color_scale"));
+}
+
+void ColorScaleConfig::validate(std::string_view prefix) const {
+  detail::require_in_range(prefix, "search_steps", search_steps, 1, 100);
+  detail::require_above(prefix, "step", step, 1.0, 1.5);
+  detail::require_in_range(prefix, "frames", frames, 1, 100);
+  detail::require_above(prefix, "min_log_ratio", min_log_ratio, 0.0, search_steps * std::log(step));
+  detail::require_above(prefix, "pull", pull, 0.0, 1.0);
 }
 
 void ColorHistogramConfig::validate(std::string_view prefix) const {
@@ -314,6 +351,7 @@ KcfConfig bacf_config() {
   KcfConfig c;
   c.filter = TranslationFilter::background_aware;
   c.color_histogram.merge_factor = 0.2;
+  c.color_scale.enabled = true;
   return c;
 }
 

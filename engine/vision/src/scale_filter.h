@@ -4,6 +4,7 @@
 // size. Internal to our KCF.
 #include <opencv2/core.hpp>
 
+#include <algorithm>
 #include <vector>
 
 #include "superion/vision/kcf.h"
@@ -25,6 +26,8 @@ class ScaleFilter {
   // Interpolates the model towards the sample at `centre` and `scale` (on the frame of the last
   // estimate when they are the same: its sample is reused).
   void learn(const cv::Mat& frame, const cv::Point2d& centre, double scale);
+  // `scale` within the range estimate() keeps to (set by init).
+  [[nodiscard]] double clamp(double scale) const { return std::clamp(scale, min_scale_, max_scale_); }
 
  private:
   // The S scale samples' features, one column each (d x S, CV_32F), weighted by a Hann window over

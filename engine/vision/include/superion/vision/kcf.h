@@ -50,6 +50,26 @@ struct ColorHistogramConfig {
   void validate(std::string_view prefix = "color_histogram") const;
 };
 
+// A rescue for the scale filter when the target changes its shape (a deforming bag): DSST searches a
+// few percent around the last scale and follows a slow change of size, but not a target whose
+// appearance, not only its size, changes. The colour model gives an independent size: the box,
+// centred on the estimate, whose mean foreground likelihood most exceeds that of the ring around
+// it (over factors step^k, |k| <= search_steps). When the median of the last `frames` such factors
+// is beyond exp(+-min_log_ratio) (the colour says the target is about twice or half the box), the
+// scale moves `pull` of the way there in log, and the history starts again. Needs the colour
+// histogram and the scale filter. Off by default; on in bacf_config() (measured with it:
+// docs/vision.md).
+struct ColorScaleConfig {
+  bool enabled = false;
+  int search_steps = 25;        // [1, 100]
+  double step = 1.03;           // (1, 1.5]: 25 steps reach 0.48x and 2.09x
+  int frames = 8;               // [1, 100], the median's window
+  double min_log_ratio = 0.65;  // (0, search_steps x log(step)]: a factor of 1.92
+  double pull = 0.2;            // (0, 1]
+
+  void validate(std::string_view prefix = "color_scale") const;
+};
+
 // The background-aware filter's ADMM (Kiani Galoogahi et al., ICCV 2017, sec. 3). The penalty mu
 // is given per window cell (the solver multiplies it by the window's cell count, the scale of the
 // unnormalised DFT's energies), so it does not depend on the window's size. The paper's values
@@ -92,13 +112,15 @@ struct KcfConfig {  // defaults are the paper's HOG settings (TPAMI 2015, Table 
   BackgroundAwareConfig background_aware{};  // used with filter = background_aware
   ScaleFilterConfig scale{};
   ColorHistogramConfig color_histogram{};
+  ColorScaleConfig color_scale{};  // used with color_histogram and scale enabled
 
   void validate(std::string_view prefix = "kcf") const;
 };
 
 // Our KCF with the background-aware translation filter: the same features, scale filter and colour
 // model, the colour score merged with merge_factor 0.2 (the linear filter's response is on another
-// scale than the Gaussian kernel's; docs/vision.md). The tracker "bacf", DAT's default.
+// scale than the Gaussian kernel's; docs/vision.md), and the colour scale rescue on. The tracker
+// "bacf", DAT's default.
 KcfConfig bacf_config();
 
 // name() is "kcf" with the kernelized filter, "bacf" with the background-aware one.
