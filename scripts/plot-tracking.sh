@@ -16,39 +16,20 @@
 #   KEEP_JSON  a folder to keep the JSON in (default: a temporary folder, removed at the end)
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
-build=${SUPERION_BUILD_DIR:-$root/build}
-eval_bin=$build/bin/superion-eval
 trackers=${TRACKERS:-dat,dat-struck,kcf,bacf,struck,opencv-kcf,opencv-csrt}
 protocol=${PROTOCOL:-ope}
 output=${OUTPUT:-$root/docs/img/tracking_success.png}
 read -r -a extra <<<"${EVAL_ARGS:-}"
 
-if [ $# -ge 1 ]; then
-  data=$1
-elif [ -n "${SUPERION_DATA_DIR:-}" ]; then
-  data=$SUPERION_DATA_DIR
-else
-  data=$root/../shared/data
-fi
-if [ ! -d "$data" ]; then
-  echo "plot-tracking: no data folder ($data; pass DATA_DIR or set SUPERION_DATA_DIR); skipping"
-  exit 0
-fi
-if [ ! -x "$eval_bin" ]; then
-  echo "plot-tracking: $eval_bin not found: build it first (scripts/build.sh, or set SUPERION_BUILD_DIR)" >&2
-  exit 1
-fi
+tool=plot-tracking
+# shellcheck source=tracking-data.sh
+source "$root/scripts/tracking-data.sh"
+tracking_setup "$@"
 case $protocol in
   ope) protocol_args=() ;;
   tre | sre) protocol_args=("--$protocol") ;;
   *) echo "plot-tracking: PROTOCOL must be ope, tre or sre (not '$protocol')" >&2; exit 1 ;;
 esac
-
-find_sequence() {  # name -> folder, or nothing
-  for dir in "$data/vision/$1" "$data/$1"; do
-    if [ -d "$dir/img" ]; then echo "$dir"; return; fi
-  done
-}
 
 if [ -n "${KEEP_JSON:-}" ]; then
   json_dir=$KEEP_JSON

@@ -18,37 +18,18 @@
 # both. Needs jq.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
-build=${SUPERION_BUILD_DIR:-$root/build}
-eval_bin=$build/bin/superion-eval
 trackers=${TRACKERS:-dat}
 conditions=${CONDITIONS:-none noise blur dark jpeg half}
 jobs=${JOBS:-1}
 
-if [ $# -ge 1 ]; then
-  data=$1
-elif [ -n "${SUPERION_DATA_DIR:-}" ]; then
-  data=$SUPERION_DATA_DIR
-else
-  data=$root/../shared/data
-fi
-if [ ! -d "$data" ]; then
-  echo "robustness: no data folder ($data; pass DATA_DIR or set SUPERION_DATA_DIR); skipping"
-  exit 0
-fi
-if [ ! -x "$eval_bin" ]; then
-  echo "robustness: $eval_bin not found: build it first (scripts/build.sh, or set SUPERION_BUILD_DIR)" >&2
-  exit 1
-fi
+tool=robustness
+# shellcheck source=tracking-data.sh
+source "$root/scripts/tracking-data.sh"
+tracking_setup "$@"
 if ! command -v jq >/dev/null 2>&1; then
   echo "robustness: jq not found (scripts/setup.sh installs it)" >&2
   exit 1
 fi
-
-find_sequence() {  # name -> folder, or nothing
-  for dir in "$data/vision/$1" "$data/$1"; do
-    if [ -d "$dir/img" ]; then echo "$dir"; return; fi
-  done
-}
 
 out=$(mktemp -d)
 trap 'rm -rf "$out"' EXIT
