@@ -107,7 +107,9 @@ TEST(ColorHistogram, BoxScoresEqualDirectSumsForEveryCyclicShift) {
   const cv::Size cells{6, 5};
   for (const cv::Size2d box : {cv::Size2d{4, 5}, cv::Size2d{7.4, 3.6}, cv::Size2d{30, 30}}) {
     const cv::Point2d centre{11.0, 8.0};
-    const cv::Mat scores = detail::box_mean_scores(map, centre, box, 3, cells);
+    cv::Mat integral;
+    cv::integral(map, integral, CV_64F);
+    const cv::Mat scores = detail::box_mean_scores(integral, centre, box, 3, cells);
     ASSERT_EQ(scores.size(), cells);
     for (int r = 0; r < cells.height; ++r) {
       for (int c = 0; c < cells.width; ++c) {
@@ -194,12 +196,15 @@ TEST(ColorHistogram, BestBoxFactorFindsTheSizeOfABrightSquare) {
   cv::Mat map(128, 128, CV_32F, cv::Scalar(0.1));
   map(cv::Rect{49, 49, 30, 30}).setTo(0.9);  // 30 px, centred at 63.5 (pixel-centre coordinates)
   const cv::Point2d centre{63.5, 63.5};
+  cv::Mat integral;
+  cv::integral(map, integral, CV_64F);
   for (const double side : {60.0, 20.0, 30.0}) {
-    const double factor = detail::best_box_factor(map, centre, {side, side}, 25, 1.03);
+    const double factor = detail::best_box_factor(integral, centre, {side, side}, 25, 1.03);
     EXPECT_NEAR(factor * side, 30.0, 1.5) << side;
   }
   const cv::Mat flat(128, 128, CV_32F, cv::Scalar(0.5));
-  EXPECT_EQ(detail::best_box_factor(flat, centre, {40, 40}, 25, 1.03), 1.0);
+  cv::integral(flat, integral, CV_64F);
+  EXPECT_EQ(detail::best_box_factor(integral, centre, {40, 40}, 25, 1.03), 1.0);
 }
 
 // A red target on a green background that suddenly takes under half its size, with a new texture

@@ -109,11 +109,10 @@ void ColorHistogram::likelihood(const cv::Mat& patch, cv::Mat& out) const {
   }
 }
 
-cv::Mat box_mean_scores(const cv::Mat& map, const cv::Point2d& centre, const cv::Size2d& box, int cell_px,
+cv::Mat box_mean_scores(const cv::Mat& integral, const cv::Point2d& centre, const cv::Size2d& box, int cell_px,
                         const cv::Size& cells) {
-  CV_Assert(map.type() == CV_32F && !map.empty() && cell_px > 0);
-  cv::Mat integral;
-  cv::integral(map, integral, CV_64F);
+  CV_Assert(integral.type() == CV_64F && integral.rows > 1 && integral.cols > 1 && cell_px > 0);
+  const cv::Size map{integral.cols - 1, integral.rows - 1};
   const int bw = std::max(1, int(std::lround(box.width)));
   const int bh = std::max(1, int(std::lround(box.height)));
   const double inv_area = 1.0 / (double(bw) * bh);
@@ -121,13 +120,13 @@ cv::Mat box_mean_scores(const cv::Mat& map, const cv::Point2d& centre, const cv:
   std::vector<int> x0(std::size_t(cells.width)), x1(std::size_t(cells.width));
   for (int c = 0; c < cells.width; ++c) {
     const int first = int(std::lround(centre.x + double(wrapped(c, cells.width) * cell_px) - 0.5 * (bw - 1)));
-    x0[std::size_t(c)] = std::clamp(first, 0, map.cols);
-    x1[std::size_t(c)] = std::clamp(first + bw, 0, map.cols);
+    x0[std::size_t(c)] = std::clamp(first, 0, map.width);
+    x1[std::size_t(c)] = std::clamp(first + bw, 0, map.width);
   }
   cv::Mat scores(cells, CV_32F);
   for (int r = 0; r < cells.height; ++r) {
     const int first = int(std::lround(centre.y + double(wrapped(r, cells.height) * cell_px) - 0.5 * (bh - 1)));
-    const int y0 = std::clamp(first, 0, map.rows), y1 = std::clamp(first + bh, 0, map.rows);
+    const int y0 = std::clamp(first, 0, map.height), y1 = std::clamp(first + bh, 0, map.height);
     const double* top = integral.ptr<double>(y0);
     const double* bottom = integral.ptr<double>(y1);
     float* out = scores.ptr<float>(r);
@@ -139,16 +138,16 @@ cv::Mat box_mean_scores(const cv::Mat& map, const cv::Point2d& centre, const cv:
   return scores;
 }
 
-double best_box_factor(const cv::Mat& map, const cv::Point2d& centre, const cv::Size2d& size, int steps, double step) {
-  CV_Assert(map.type() == CV_32F && !map.empty() && steps >= 0 && step > 1.0);
-  cv::Mat integral;
-  cv::integral(map, integral, CV_64F);
+double best_box_factor(const cv::Mat& integral, const cv::Point2d& centre, const cv::Size2d& size, int steps,
+                       double step) {
+  CV_Assert(integral.type() == CV_64F && integral.rows > 1 && integral.cols > 1 && steps >= 0 && step > 1.0);
+  const cv::Size map{integral.cols - 1, integral.rows - 1};
   // Sum and pixel count of the box of w x h px centred at `centre`, clipped to the map.
   auto box_sum = [&](double w, double h, double& count) {
-    const int x0 = std::clamp(int(std::lround(centre.x + 0.5 - 0.5 * w)), 0, map.cols);
-    const int x1 = std::clamp(int(std::lround(centre.x + 0.5 + 0.5 * w)), 0, map.cols);
-    const int y0 = std::clamp(int(std::lround(centre.y + 0.5 - 0.5 * h)), 0, map.rows);
-    const int y1 = std::clamp(int(std::lround(centre.y + 0.5 + 0.5 * h)), 0, map.rows);
+    const int x0 = std::clamp(int(std::lround(centre.x + 0.5 - 0.5 * w)), 0, map.width);
+    const int x1 = std::clamp(int(std::lround(centre.x + 0.5 + 0.5 * w)), 0, map.width);
+    const int y0 = std::clamp(int(std::lround(centre.y + 0.5 - 0.5 * h)), 0, map.height);
+    const int y1 = std::clamp(int(std::lround(centre.y + 0.5 + 0.5 * h)), 0, map.height);
     count = double(x1 - x0) * double(y1 - y0);
     return integral.at<double>(y1, x1) - integral.at<double>(y0, x1) - integral.at<double>(y1, x0) +
            integral.at<double>(y0, x0);

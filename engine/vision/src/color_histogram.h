@@ -53,15 +53,18 @@ class ColorHistogram {
 // cyclic shift of a `cells` response: element (r, c) is the shift (wrapped(c), wrapped(r)) cells,
 // wrapped(i) = i for i <= n/2, else i - n (the layout of a correlation filter's response). The box
 // is `box` rounded to whole pixels; the part outside the map counts 0, and the sum is divided by the
-// whole box's area. Sums by integral image (constant cost per shift). CV_32F of `cells`.
-cv::Mat box_mean_scores(const cv::Mat& map, const cv::Point2d& centre, const cv::Size2d& box, int cell_px,
+// whole box's area. Constant cost per shift. CV_32F of `cells`.
+// The map is given by its integral image `integral` (cv::integral of the CV_32F map, CV_64F): the
+// functions below share one per map.
+cv::Mat box_mean_scores(const cv::Mat& integral, const cv::Point2d& centre, const cv::Size2d& box, int cell_px,
                         const cv::Size& cells);
 
 // The factor f = step^k, |k| <= steps, for which a box of f x `size` px centred at `centre`
 // (pixel-centre coordinates) has the largest mean of `map` (CV_32F) minus the mean over the ring
 // around it: the box grown by (w + h) / 2 on each axis, less the box, both clipped to the map. A
 // factor whose box or ring has no pixel in the map does not count; ties, and a map without
-// contrast, keep 1.
-double best_box_factor(const cv::Mat& map, const cv::Point2d& centre, const cv::Size2d& size, int steps, double step);
+// contrast, keep 1. `integral` as for box_mean_scores.
+double best_box_factor(const cv::Mat& integral, const cv::Point2d& centre, const cv::Size2d& size, int steps,
+                       double step);
 
 }  // namespace superion::vision::detail

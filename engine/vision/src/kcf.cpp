@@ -112,9 +112,10 @@ class Kcf final : public Tracker {
     ResponsePeak peak;
     if (config_.color_histogram.enabled && !histogram_.empty()) {
       histogram_.likelihood(patch_, likelihood_);
+      cv::integral(likelihood_, likelihood_integral_, CV_64F);  // also for the colour scale rescue
       const cv::Size2d box = target_in_patch(z).size();
-      const cv::Mat scores = detail::box_mean_scores(likelihood_, {0.5 * (patch_.cols - 1), 0.5 * (patch_.rows - 1)},
-                                                     box, config_.cell_size_px, cells_);
+      const cv::Mat scores = detail::box_mean_scores(
+          likelihood_integral_, {0.5 * (patch_.cols - 1), 0.5 * (patch_.rows - 1)}, box, config_.cell_size_px, cells_);
       const double alpha = config_.color_histogram.merge_factor;
       cv::addWeighted(response, 1.0 - alpha, scores, alpha, 0.0, merged_);
       peak = find_peak(merged_, exclusion_radius_);
@@ -227,7 +228,7 @@ class Kcf final : public Tracker {
   }
 
   // The colour scale rescue (ColorScaleConfig): the box factor the likelihood of the last window
-  // (likelihood_, of z's patch) prefers at the new centre and scale, the median of the last
+  // (likelihood_integral_, of z's patch) prefers at the new centre and scale, the median of the last
   // `frames` of them in log, and a pull towards it when that is beyond min_log_ratio.
   void rescue_scale(const Sample& z) {
     const ColorScaleConfig& c = config_.color_scale;
@@ -235,7 +236,8 @@ class Kcf final : public Tracker {
     const cv::Point2d centre{0.5 * (patch_size_.width - 1) + (centre_.x - z.centre.x) * fx,
                              0.5 * (patch_size_.height - 1) + (centre_.y - z.centre.y) * fy};
     const cv::Size2d size{target_size_.width * scale_ * fx, target_size_.height * scale_ * fy};
-    log_factors_.push_back(std::log(detail::best_box_factor(likelihood_, centre, size, c.search_steps, c.step)));
+    log_factors_.push_back(
+        std::log(detail::best_box_factor(likelihood_integral_, centre, size, c.search_steps, c.step)));
     if (int(log_factors_.size()) > c.frames) log_factors_.erase(log_factors_.begin());
     if (int(log_factors_.size()) < c.frames) return;
     std::vector<double> sorted = log_factors_;
@@ -280,7 +282,7 @@ class Kcf final : public Tracker {
   std::vector<cv::Mat> planes_;  // reused feature buffers
   cv::Mat gray_, cell_colors_;
   cv::Mat patch_;                // the last sampled window (template px, 8-bit), for the histogram
-  cv::Mat likelihood_, merged_;  // reused buffers
+  cv::Mat likelihood_, likelihood_integral_, merged_;  // reused buffers
   cv::Mat learn_frame_;  // the estimated frame until do_learn
   std::vector<double> log_factors_;  // the colour scale rescue's last factors, log
 };
