@@ -139,19 +139,30 @@ TEST_P(TrackerSequences, RecoversFromAPartialOcclusion) {
   EXPECT_GT(mean(s.iou, 0), 0.5) << GetParam().name;
 }
 
-// Our KCF with its options (here fDSST's interpolated scales): mean IoU over the sequence.
-double kcf_mean_iou(const KcfConfig& config, const Sequence& seq) {
+// Our KCF with its options over `seq`: the mean IoU, and the mean |log(reported side / true side)|
+// over the second half.
+struct KcfRun {
+  double mean_iou = 0.0;
+  double scale_error = 0.0;
+};
+KcfRun kcf_run(const KcfConfig& config, const Sequence& seq) {
   TrackerOptions options;
   options.kcf = config;
   std::unique_ptr<Tracker> tracker = std::move(make_tracker("kcf", options)).value();
   EXPECT_TRUE(tracker->init(seq.frame(0), seq.truth(0)).is_ok());
-  double sum = 0.0;
+  KcfRun run;
   for (int k = 1; k < seq.frames; ++k) {
     const Result<TrackerUpdate> u = tracker->update(seq.frame(k));
-    sum += u ? iou(u.value().box, seq.truth(k)) : 0.0;
+    run.mean_iou += u ? iou(u.value().box, seq.truth(k)) : 0.0;
+    if (k >= seq.frames / 2) {
+      run.scale_error += u ? std::abs(std::log(std::sqrt(u.value().box.area()) / seq.truth(k).width)) : 10.0;
+    }
   }
-  return sum / (seq.frames - 1);
+  run.mean_iou /= seq.frames - 1;
+  run.scale_error /= seq.frames - seq.frames / 2;
+  return run;
 }
+double kcf_mean_iou(const KcfConfig& config, const Sequence& seq) { return kcf_run(config, seq).mean_iou; }
 
 TEST(KcfOptions, InterpolatedScalesFollowAGrowingAndShrinkingPatch) {
   const Sequence seq = make_sequence([](int k) { return 50.0 + 36.0 * std::sin(CV_PI * k / 39.0); },
@@ -174,6 +185,26 @@ TEST(KcfOptions, ASmallTargetIsEnlargedToTheMinimumTemplate) {
     EXPECT_GT(enlarged, 0.95) << int(config.filter);
     EXPECT_GT(enlarged - own, 0.05) << int(config.filter) << ": " << own;
   }
+}
+
+// A large target with a fine texture (150 px shrinking to 79 px; a 40 px tile of small shapes) on
+// bacf: its scale samples at a quarter of its area up to max_model_area_px (3072 in bacf_config),
+// against DSST's fixed 512 px, at which one sample pixel averages 44 of the target's and the fine
+// texture is lost. Measured: mean IoU 0.87 against 0.68; scale error over the second half 7 %
+// against 32 %.
+TEST(KcfOptions, ALargeTargetsScaleIsJudgedOnMoreDetail) {
+  cv::Mat fine;
+  cv::repeat(testing::textured_image({40, 40}, 92, 30), 8, 8, fine);
+  Sequence seq{testing::textured_image({480, 400}, 91), fine(cv::Rect{0, 0, 300, 300}).clone(), 60,
+               [](int k) { return 150.0 - 1.2 * k; }, [](int k) { return cv::Point2d{220 + 1.5 * k, 190 + 0.5 * k}; },
+               false};
+  KcfConfig fixed = bacf_config();
+  fixed.scale.max_model_area_px = fixed.scale.model_area_px;
+  const KcfRun detailed = kcf_run(bacf_config(), seq), dsst = kcf_run(fixed, seq);
+  EXPECT_GT(detailed.mean_iou, 0.8);
+  EXPECT_GT(detailed.mean_iou - dsst.mean_iou, 0.1) << dsst.mean_iou;
+  EXPECT_LT(detailed.scale_error, 0.12);
+  EXPECT_GT(dsst.scale_error, 2.0 * detailed.scale_error) << dsst.scale_error;
 }
 
 std::vector<TrackerCase> all_cases() {

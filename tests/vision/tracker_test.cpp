@@ -159,6 +159,12 @@ TEST(TrackerFactory, ValidateNamesTheKey) {
   o.kcf.scale.sampled_scales = 35;  // more than number_of_scales
   EXPECT_NE(message(o).find("trackers.kcf.scale.sampled_scales"), std::string::npos) << message(o);
   o = TrackerOptions{};
+  o.bacf.scale.max_model_area_px = 0.5 * o.bacf.scale.model_area_px;  // below the minimum area
+  EXPECT_NE(message(o).find("trackers.bacf.scale.max_model_area_px"), std::string::npos) << message(o);
+  o = TrackerOptions{};
+  o.kcf.scale.model_area_fraction = 0.0;
+  EXPECT_NE(message(o).find("trackers.kcf.scale.model_area_fraction"), std::string::npos) << message(o);
+  o = TrackerOptions{};
   o.kcf.lambda = std::nan("");
   EXPECT_NE(message(o).find("trackers.kcf.lambda"), std::string::npos) << message(o);
   o = TrackerOptions{};

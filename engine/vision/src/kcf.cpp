@@ -305,6 +305,8 @@ void ScaleFilterConfig::validate(std::string_view prefix) const {
   detail::require_above(prefix, "lambda", lambda, 0.0, 1.0);
   detail::require_above(prefix, "learning_rate", learning_rate, 0.0, 1.0);
   detail::require_in_range(prefix, "model_area_px", model_area_px, 64.0, 4096.0);
+  detail::require_in_range(prefix, "max_model_area_px", max_model_area_px, model_area_px, 16384.0);
+  detail::require_above(prefix, "model_area_fraction", model_area_fraction, 0.0, 1.0);
   detail::require_above(prefix, "min_scale", min_scale, 0.0, 1.0);
   detail::require_in_range(prefix, "max_scale", max_scale, 1.0, 100.0);
 }
@@ -354,6 +356,7 @@ KcfConfig bacf_config() {
   c.filter = TranslationFilter::background_aware;
   c.color_histogram.merge_factor = 0.2;
   c.color_scale.enabled = true;
+  c.scale.max_model_area_px = 3072.0;
   return c;
 }
 

@@ -56,9 +56,13 @@ void ScaleFilter::init(const cv::Mat& frame, const cv::Point2d& centre, const cv
   const int S = config_.sampled_scales;
   const int interpolated = config_.number_of_scales;
   base_size_ = target_size;
-  // Fixed model area (the target's aspect), in whole fHOG cells (so that no pixel row or column
-  // of the sample is left out of the features, which would shift it), at least one a side.
-  const double f = std::sqrt(config_.model_area_px / (target_size.area()));
+  // The model area (the target's aspect): a fraction of the target's own area within
+  // [model_area_px, max_model_area_px] (DSST: a fixed 512 px), in whole fHOG cells (so that no pixel
+  // row or column of the sample is left out of the features, which would shift it), at least one a
+  // side.
+  const double area =
+      std::clamp(config_.model_area_fraction * target_size.area(), config_.model_area_px, config_.max_model_area_px);
+  const double f = std::sqrt(area / target_size.area());
   model_size_ = {kScaleCellPx * std::max(1, int(std::lround(target_size.width * f / kScaleCellPx))),
                  kScaleCellPx * std::max(1, int(std::lround(target_size.height * f / kScaleCellPx)))};
 

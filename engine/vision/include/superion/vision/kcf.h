@@ -28,7 +28,13 @@ struct ScaleFilterConfig {
   double sigma_factor = 0.25;        // label std = sigma_factor * sqrt(S) scale steps, (0, 10]
   double lambda = 0.01;              // regularisation, (0, 1]
   double learning_rate = 0.025;      // model interpolation factor, (0, 1]
-  double model_area_px = 512.0;      // every scale sample is resampled to this area (target's aspect), [64, 4096]
+  // Every scale sample is resampled to the target's aspect and an area of model_area_fraction x the
+  // target's area, clamped to [model_area_px, max_model_area_px]: a large target's scale is judged on
+  // more detail than DSST's fixed 512 px, a small one's is not enlarged beyond it. The defaults
+  // (max = min = 512) are DSST's fixed area; bacf_config() raises the maximum (docs/vision.md).
+  double model_area_px = 512.0;      // [64, 4096]
+  double max_model_area_px = 512.0;  // [model_area_px, 16384]
+  double model_area_fraction = 0.25;  // (0, 1]; 0.25: half the target's resolution on each axis
   double min_scale = 0.1;            // bounds of the box size relative to the initial box, (0, 1]
   double max_scale = 10.0;           // [1, 100]
 
