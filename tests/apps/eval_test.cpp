@@ -146,6 +146,10 @@ TEST(EvalDegrade, EveryKindKeepsTheFrameUsableAndTheTruthUnchanged) {
   }
   const Result<Degradation> dark = Degradation::parse("dark");
   EXPECT_NEAR(cv::mean(dark.value().apply(frame, 0))[0], cv::mean(frame)[0] / 2, 1.0);
+  const cv::Mat gray = Degradation::parse("gray").value().apply(frame, 0);
+  std::vector<cv::Mat> channels;
+  cv::split(gray, channels);
+  EXPECT_EQ(cv::norm(channels[0], channels[1], cv::NORM_INF) + cv::norm(channels[0], channels[2], cv::NORM_INF), 0.0);
   const Result<Degradation> noise = Degradation::parse("noise");
   const cv::Mat a = noise.value().apply(frame, 4), b = noise.value().apply(frame, 4), c = noise.value().apply(frame, 5);
   EXPECT_EQ(cv::norm(a, b, cv::NORM_L1), 0.0);  // the same frame gets the same noise in every run

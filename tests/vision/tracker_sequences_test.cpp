@@ -139,11 +139,12 @@ TEST_P(TrackerSequences, RecoversFromAPartialOcclusion) {
   EXPECT_GT(mean(s.iou, 0), 0.5) << GetParam().name;
 }
 
-// Our KCF with its options over `seq`: the mean IoU, and the mean |log(reported side / true side)|
-// over the second half.
+// Our KCF with its options over `seq`: the mean IoU, and over the second half the mean
+// |log(reported side / true side)| and the mean centre error (px).
 struct KcfRun {
   double mean_iou = 0.0;
   double scale_error = 0.0;
+  double centre_error = 1e9;
 };
 KcfRun kcf_run(const KcfConfig& config, const Sequence& seq) {
   TrackerOptions options;
@@ -151,15 +152,18 @@ KcfRun kcf_run(const KcfConfig& config, const Sequence& seq) {
   std::unique_ptr<Tracker> tracker = std::move(make_tracker("kcf", options)).value();
   EXPECT_TRUE(tracker->init(seq.frame(0), seq.truth(0)).is_ok());
   KcfRun run;
+  run.centre_error = 0.0;
   for (int k = 1; k < seq.frames; ++k) {
     const Result<TrackerUpdate> u = tracker->update(seq.frame(k));
     run.mean_iou += u ? iou(u.value().box, seq.truth(k)) : 0.0;
     if (k >= seq.frames / 2) {
       run.scale_error += u ? std::abs(std::log(std::sqrt(u.value().box.area()) / seq.truth(k).width)) : 10.0;
+      run.centre_error += u ? center_error_px(u.value().box, seq.truth(k)) : 1e3;
     }
   }
   run.mean_iou /= seq.frames - 1;
   run.scale_error /= seq.frames - seq.frames / 2;
+  run.centre_error /= seq.frames - seq.frames / 2;
   return run;
 }
 double kcf_mean_iou(const KcfConfig& config, const Sequence& seq) { return kcf_run(config, seq).mean_iou; }
@@ -205,6 +209,37 @@ TEST(KcfOptions, ALargeTargetsScaleIsJudgedOnMoreDetail) {
   EXPECT_GT(detailed.mean_iou - dsst.mean_iou, 0.1) << dsst.mean_iou;
   EXPECT_LT(detailed.scale_error, 0.12);
   EXPECT_GT(dsst.scale_error, 2.0 * detailed.scale_error) << dsst.scale_error;
+}
+
+// A fast target, 24 px moving 20 px a frame over a static textured background (14 frames): without
+// the motion prediction (KcfConfig::motion_prediction, 1 in bacf_config) the window is centred at
+// the last position, and the cosine window pulls the peak back towards it, so the box trails the
+// target; with it the window is centred where the target is expected. Measured over the second
+// half, the mean lead of the box's centre along the motion: -1.72 px without, -0.51 px with.
+TEST(KcfOptions, TheMotionPredictionTakesTheLagOutOfAMovingTarget) {
+  const Sequence seq{testing::textured_image({360, 270}, 81), testing::textured_image({140, 140}, 82, 90), 14,
+                     [](int) { return 24.0; }, [](int k) { return cv::Point2d{40 + 20.0 * k, 130}; }, false};
+  const cv::Point2d direction{1.0, 0.0};
+  auto mean_lead = [&](const KcfConfig& config) {  // px ahead of the target along its motion
+    TrackerOptions options;
+    options.kcf = config;
+    std::unique_ptr<Tracker> tracker = std::move(make_tracker("kcf", options)).value();
+    EXPECT_TRUE(tracker->init(seq.frame(0), seq.truth(0)).is_ok());
+    double sum = 0.0;
+    for (int k = 1; k < seq.frames; ++k) {
+      const Result<TrackerUpdate> u = tracker->update(seq.frame(k));
+      EXPECT_TRUE(u && u.value().ok) << k;
+      if (!u || k < seq.frames / 2) continue;
+      const cv::Rect2d b = u.value().box, t = seq.truth(k);
+      sum += (b.tl() + cv::Point2d{b.width, b.height} / 2 - t.tl() - cv::Point2d{t.width, t.height} / 2).dot(direction);
+    }
+    return sum / (seq.frames - seq.frames / 2);
+  };
+  KcfConfig still = bacf_config();
+  still.motion_prediction = 0.0;
+  const double predicted = mean_lead(bacf_config()), trailing = mean_lead(still);
+  EXPECT_LT(trailing, -1.0);
+  EXPECT_GT(predicted, 0.5 * trailing);
 }
 
 std::vector<TrackerCase> all_cases() {

@@ -162,6 +162,12 @@ TEST(TrackerFactory, ValidateNamesTheKey) {
   o.bacf.scale.max_model_area_px = 0.5 * o.bacf.scale.model_area_px;  // below the minimum area
   EXPECT_NE(message(o).find("trackers.bacf.scale.max_model_area_px"), std::string::npos) << message(o);
   o = TrackerOptions{};
+  o.bacf.motion_prediction = 1.5;
+  EXPECT_NE(message(o).find("trackers.bacf.motion_prediction"), std::string::npos) << message(o);
+  o = TrackerOptions{};
+  o.kcf.velocity_rate = 0.0;
+  EXPECT_NE(message(o).find("trackers.kcf.velocity_rate"), std::string::npos) << message(o);
+  o = TrackerOptions{};
   o.kcf.scale.model_area_fraction = 0.0;
   EXPECT_NE(message(o).find("trackers.kcf.scale.model_area_fraction"), std::string::npos) << message(o);
   o = TrackerOptions{};

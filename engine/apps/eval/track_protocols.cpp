@@ -39,7 +39,7 @@ cv::Rect2d perturb(const cv::Rect2d& box, const SrePerturbation& p) {
   return {cx - w / 2, cy - h / 2, w, h};
 }
 
-std::vector<std::string> degrade_names() { return {"noise", "blur", "dark", "jpeg", "half"}; }
+std::vector<std::string> degrade_names() { return {"noise", "blur", "dark", "jpeg", "half", "gray"}; }
 
 Result<Degradation> Degradation::parse(std::string_view spec) {
   Degradation d;
@@ -95,6 +95,15 @@ cv::Mat Degradation::apply(const cv::Mat& frame, std::size_t index) const {
       next = cv::imdecode(bytes, eight.channels() == 1 ? cv::IMREAD_GRAYSCALE : cv::IMREAD_COLOR);
     } else if (kind == "half") {
       cv::resize(out, next, half_size(out.size()), 0.0, 0.0, cv::INTER_AREA);
+    } else if (kind == "gray") {
+      // The grey level in every channel: what a grey sequence decodes to as colour (most of OTB's).
+      if (out.channels() >= 3) {
+        cv::Mat grey;
+        cv::cvtColor(out, grey, out.channels() == 4 ? cv::COLOR_BGRA2GRAY : cv::COLOR_BGR2GRAY);
+        cv::cvtColor(grey, next, out.channels() == 4 ? cv::COLOR_GRAY2BGRA : cv::COLOR_GRAY2BGR);
+      } else {
+        next = out;
+      }
     }
     out = next;
   }

@@ -5,7 +5,7 @@
 //        end, initialised from the ground truth at its start frame;
 //   SRE  spatial robustness: the first box shifted by +-10 % of its width and height and scaled by
 //        0.9 or 1.1 about its centre (every combination: 8 runs);
-//   degrade  noise, blur, dark, jpeg, half (see degrade_names()), applied to every frame after
+//   degrade  noise, blur, dark, jpeg, half, gray (see degrade_names()), applied to every frame after
 //        decoding; "half" also scales the ground truth.
 #include <opencv2/core.hpp>
 
@@ -57,7 +57,8 @@ class Degradation {
 };
 
 // noise (gaussian, sigma 10 grey levels), blur (gaussian 5x5), dark (x0.5 brightness), jpeg
-// (re-encoded at quality 20), half (half resolution, ground truth scaled).
+// (re-encoded at quality 20), half (half resolution, ground truth scaled), gray (the grey level in
+// every channel; a grey frame is left as it is).
 std::vector<std::string> degrade_names();
 
 }  // namespace superion::eval

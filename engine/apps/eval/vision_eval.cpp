@@ -844,7 +844,7 @@ void add_vision_commands(CLI::App& app) {
   track->add_flag("--sre", track_args->sre,
                   "also OTB spatial robustness: first box shifted -/+10 % in x and y, scaled 0.9 / 1.1 (8 runs, mean AUC)");
   track->add_option("--degrade", track_args->degrade,
-                    "track a degraded copy made in memory: noise, blur, dark, jpeg, half (comma-separate to chain)");
+                    "track a degraded copy made in memory: noise, blur, dark, jpeg, half, gray (comma-separate to chain)");
   track->add_option("--baseline", track_args->baseline, "tracker the others are compared with (several trackers)");
   track->add_option("--boxes", track_args->boxes_dir,
                     "write each tracker's boxes of the plain run to DIR/<tracker>.txt (OTB format, 1-based x,y,w,h)");

@@ -54,6 +54,7 @@ class Kcf final : public Tracker {
     target_size_ = box.size();
     centre_ = {box.x + 0.5 * box.width - 0.5, box.y + 0.5 * box.height - 0.5};  // pixel-centre coordinates
     scale_ = 1.0;
+    velocity_ = {0.0, 0.0};
     // Template: the padded window, shrunk so that sqrt(area) <= template_size_px or enlarged so
     // that sqrt(area) >= min_template_size_px (between the two it is worked on at its own
     // resolution, so the cost follows the target's size), in cells rounded up to sizes the DFT is
@@ -94,7 +95,8 @@ class Kcf final : public Tracker {
     // 1. Detection (eq. 22): the response over all cyclic shifts of the window at the last
     //    position, f(z) = F^-1(F(k^{xz}) . alpha^) (kernelized) or F^-1(sum_c conj(g^_c) . z^_c)
     //    (background-aware), and its peak, refined below a cell.
-    const Sample z = features(frame, centre_);
+    const cv::Point2d previous = centre_;
+    const Sample z = features(frame, clamp_to(frame, centre_ + config_.motion_prediction * velocity_));
     cv::Mat response;
     if (background_aware()) {
       response = background_aware_.response(spectra_);
@@ -129,8 +131,8 @@ class Kcf final : public Tracker {
     // A shift of d cells moves the target by d * cell template px = d * cell * (window / patch) frame px.
     const double px_per_cell_x = config_.cell_size_px * z.window.width / patch_size_.width;
     const double px_per_cell_y = config_.cell_size_px * z.window.height / patch_size_.height;
-    centre_ = {std::clamp(z.centre.x + peak.shift.x * px_per_cell_x, 0.0, double(frame.cols - 1)),
-               std::clamp(z.centre.y + peak.shift.y * px_per_cell_y, 0.0, double(frame.rows - 1))};
+    centre_ = clamp_to(frame, {z.centre.x + peak.shift.x * px_per_cell_x, z.centre.y + peak.shift.y * px_per_cell_y});
+    velocity_ += config_.velocity_rate * ((centre_ - previous) - velocity_);
 
     // 2. Scale (DSST) at the new position, and the colour model's rescue for a target that
     //    changes its shape.
@@ -179,10 +181,15 @@ class Kcf final : public Tracker {
     histogram_.clear();
     log_factors_.clear();
     learn_frame_.release();
+    velocity_ = {0.0, 0.0};
   }
 
  private:
   [[nodiscard]] bool background_aware() const { return config_.filter == TranslationFilter::background_aware; }
+  // `p` (pixel-centre coordinates) moved inside the frame.
+  static cv::Point2d clamp_to(const cv::Mat& frame, const cv::Point2d& p) {
+    return {std::clamp(p.x, 0.0, double(frame.cols - 1)), std::clamp(p.y, 0.0, double(frame.rows - 1))};
+  }
 
   struct Sample {
     FeatureSpectra spectra;  // kernelized filter only (the background-aware one's are in spectra_)
@@ -274,6 +281,7 @@ class Kcf final : public Tracker {
   cv::Size2d target_size_;  // at init, frame px
   cv::Point2d centre_;      // pixel-centre coordinates
   double scale_ = 1.0;
+  cv::Point2d velocity_;    // frame px per frame, smoothed (motion_prediction)
   cv::Size cells_, patch_size_;
   cv::Size2d window_size_;  // frame px at scale 1
   cv::Mat cosine_window_, labels_spectrum_, alpha_spectrum_;
@@ -328,6 +336,8 @@ void KcfConfig::validate(std::string_view prefix) const {
   detail::require_above(prefix, "lambda", lambda, 0.0, 1.0);
   detail::require_above(prefix, "interp_factor", interp_factor, 0.0, 1.0);
   detail::require_above(prefix, "output_sigma_factor", output_sigma_factor, 0.0, 1.0);
+  detail::require_in_range(prefix, "motion_prediction", motion_prediction, 0.0, 1.0);
+  detail::require_above(prefix, "velocity_rate", velocity_rate, 0.0, 1.0);
   if (filter != TranslationFilter::kernelized && filter != TranslationFilter::background_aware) {
     throw std::invalid_argument(detail::key_name(prefix, "filter") + " is not a known translation filter");
   }
@@ -357,6 +367,7 @@ KcfConfig bacf_config() {
   c.color_histogram.merge_factor = 0.2;
   c.color_scale.enabled = true;
   c.scale.max_model_area_px = 3072.0;
+  c.motion_prediction = 1.0;
   return c;
 }
 
