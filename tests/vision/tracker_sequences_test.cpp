@@ -192,7 +192,7 @@ TEST(KcfOptions, ASmallTargetIsEnlargedToTheMinimumTemplate) {
 }
 
 // A large target with a fine texture (150 px shrinking to 79 px; a 40 px tile of small shapes) on
-// bacf: its scale samples at 0.16 of its area up to max_model_area_px (3072 in bacf_config),
+// bacf: its scale samples at a quarter of its area up to max_model_area_px (3072 in bacf_config),
 // against DSST's fixed 512 px, at which one sample pixel averages 44 of the target's and the fine
 // texture is lost. Measured: mean IoU 0.87 against 0.68; scale error over the second half 7 %
 // against 32 %.

@@ -34,7 +34,7 @@ struct ScaleFilterConfig {
   // (max = min = 512) are DSST's fixed area; bacf_config() raises the maximum (docs/vision.md).
   double model_area_px = 512.0;      // [64, 4096]
   double max_model_area_px = 512.0;  // [model_area_px, 16384]
-  double model_area_fraction = 0.16;  // (0, 1]; 0.16: 0.4 of the target's resolution on each axis
+  double model_area_fraction = 0.25;  // (0, 1]; 0.25: half the target's resolution on each axis
   double min_scale = 0.1;            // bounds of the box size relative to the initial box, (0, 1]
   double max_scale = 10.0;           // [1, 100]
 
