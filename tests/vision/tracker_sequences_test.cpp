@@ -140,30 +140,36 @@ TEST_P(TrackerSequences, RecoversFromAPartialOcclusion) {
 }
 
 // Our KCF with its options over `seq`: the mean IoU, and over the second half the mean
-// |log(reported side / true side)| and the mean centre error (px).
+// |log(reported side / true side)| and the mean lead of the box's centre over the target's along
+// the unit vector `direction` (px).
 struct KcfRun {
   double mean_iou = 0.0;
   double scale_error = 0.0;
-  double centre_error = 1e9;
+  double lead = 0.0;
 };
-KcfRun kcf_run(const KcfConfig& config, const Sequence& seq) {
+KcfRun kcf_run(const KcfConfig& config, const Sequence& seq, const cv::Point2d& direction = {}) {
   TrackerOptions options;
   options.kcf = config;
   std::unique_ptr<Tracker> tracker = std::move(make_tracker("kcf", options)).value();
   EXPECT_TRUE(tracker->init(seq.frame(0), seq.truth(0)).is_ok());
   KcfRun run;
-  run.centre_error = 0.0;
   for (int k = 1; k < seq.frames; ++k) {
     const Result<TrackerUpdate> u = tracker->update(seq.frame(k));
+    EXPECT_TRUE(u && u.value().ok) << k;
     run.mean_iou += u ? iou(u.value().box, seq.truth(k)) : 0.0;
     if (k >= seq.frames / 2) {
-      run.scale_error += u ? std::abs(std::log(std::sqrt(u.value().box.area()) / seq.truth(k).width)) : 10.0;
-      run.centre_error += u ? center_error_px(u.value().box, seq.truth(k)) : 1e3;
+      const cv::Rect2d t = seq.truth(k);
+      run.scale_error += u ? std::abs(std::log(std::sqrt(u.value().box.area()) / t.width)) : 10.0;
+      if (u) {
+        const cv::Rect2d& b = u.value().box;
+        run.lead += (cv::Point2d{b.x + 0.5 * b.width, b.y + 0.5 * b.height} -
+                     cv::Point2d{t.x + 0.5 * t.width, t.y + 0.5 * t.height}).dot(direction);
+      }
     }
   }
   run.mean_iou /= seq.frames - 1;
   run.scale_error /= seq.frames - seq.frames / 2;
-  run.centre_error /= seq.frames - seq.frames / 2;
+  run.lead /= seq.frames - seq.frames / 2;
   return run;
 }
 double kcf_mean_iou(const KcfConfig& config, const Sequence& seq) { return kcf_run(config, seq).mean_iou; }
@@ -219,25 +225,10 @@ TEST(KcfOptions, ALargeTargetsScaleIsJudgedOnMoreDetail) {
 TEST(KcfOptions, TheMotionPredictionTakesTheLagOutOfAMovingTarget) {
   const Sequence seq{testing::textured_image({360, 270}, 81), testing::textured_image({140, 140}, 82, 90), 14,
                      [](int) { return 24.0; }, [](int k) { return cv::Point2d{40 + 20.0 * k, 130}; }, false};
-  const cv::Point2d direction{1.0, 0.0};
-  auto mean_lead = [&](const KcfConfig& config) {  // px ahead of the target along its motion
-    TrackerOptions options;
-    options.kcf = config;
-    std::unique_ptr<Tracker> tracker = std::move(make_tracker("kcf", options)).value();
-    EXPECT_TRUE(tracker->init(seq.frame(0), seq.truth(0)).is_ok());
-    double sum = 0.0;
-    for (int k = 1; k < seq.frames; ++k) {
-      const Result<TrackerUpdate> u = tracker->update(seq.frame(k));
-      EXPECT_TRUE(u && u.value().ok) << k;
-      if (!u || k < seq.frames / 2) continue;
-      const cv::Rect2d b = u.value().box, t = seq.truth(k);
-      sum += (b.tl() + cv::Point2d{b.width, b.height} / 2 - t.tl() - cv::Point2d{t.width, t.height} / 2).dot(direction);
-    }
-    return sum / (seq.frames - seq.frames / 2);
-  };
   KcfConfig still = bacf_config();
   still.motion_prediction = 0.0;
-  const double predicted = mean_lead(bacf_config()), trailing = mean_lead(still);
+  const cv::Point2d along_x{1.0, 0.0};
+  const double predicted = kcf_run(bacf_config(), seq, along_x).lead, trailing = kcf_run(still, seq, along_x).lead;
   EXPECT_LT(trailing, -1.0);
   EXPECT_GT(predicted, 0.5 * trailing);
 }
