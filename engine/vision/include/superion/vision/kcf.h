@@ -114,8 +114,9 @@ struct KcfConfig {  // defaults are the paper's HOG settings (TPAMI 2015, Table 
   double output_sigma_factor = 0.1;  // label std = factor * sqrt(target area) / cell, (0, 1]
   // Constant-velocity prediction: the window of a new frame is centred at the last position plus
   // motion_prediction x the velocity (frame px per frame, each frame's displacement averaged with
-  // rate velocity_rate), so that a moving target lies near the window's middle, where the cosine
-  // window does not pull the peak back towards the last position. 0: off (KCF); bacf_config() 1.
+  // rate velocity_rate), so that a moving target lies near the window's middle: neither the cosine
+  // window nor a static background that has not moved pulls the peak back towards the last
+  // position. 0: off (KCF); bacf_config() 1.
   double motion_prediction = 0.0;  // [0, 1]
   double velocity_rate = 0.1;      // (0, 1]
   // Three CIE Lab channels (cell means) beside the 31 fHOG ones; false: fHOG of grey only.
