@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <memory>
 #include <string>
 #include <thread>
 #include <vector>
@@ -154,6 +155,27 @@ TEST(PubSub, HeartbeatWithPipelinesRoundTripsBetweenTwoParticipants) {
   ASSERT_EQ(received.size(), 1U);
   EXPECT_EQ(received[0].data, heartbeat());
   EXPECT_EQ(received[0].data.pipelines.size(), 3U);
+}
+
+// A domain is deleted with its last participant (so that Cyclone's clean-up finishes before main
+// returns, docs/design.md), not with any earlier one, and a later participant makes it again.
+// Domain 106.
+TEST(PubSub, ADomainOutlivesEveryParticipantButItsLastAndComesBackAfterIt) {
+  const auto round_trip = [](Participant& participant, std::uint64_t id) {
+    Writer<msg::OperatorCommand> writer(participant, topics::kOperatorCommand, Qos::command());
+    Reader<msg::OperatorCommand> reader(participant, topics::kOperatorCommand, Qos::command());
+    if (!writer.wait_for_readers(1, 5000ms) || !writer.write(command(id))) return false;
+    const auto received = take_n(reader, 1);
+    return received.size() == 1 && received[0].data == command(id);
+  };
+  {
+    auto first = std::make_unique<Participant>(106, "pubsub_first");
+    Participant second(106, "pubsub_second");
+    first.reset();
+    EXPECT_TRUE(round_trip(second, 1)) << "the domain went with a participant that was not its last";
+  }
+  Participant again(106, "pubsub_again");
+  EXPECT_TRUE(round_trip(again, 2)) << "the domain did not come back after its last participant";
 }
 
 // --- bounds checked when written ------------------------------------------------------------------

@@ -82,9 +82,13 @@ class Security : public ::testing::Test {
     auto sub = peer(sub_identity, std::string{"subscribe-"} + what, domain, count, wait_s + 10);
     EXPECT_TRUE(sub->wait_for_line("ready", 20s)) << sub->output();
     auto pub = peer(pub_identity, std::string{"publish-"} + what, domain, count, wait_s);
-    EXPECT_TRUE(pub->wait_exit(std::chrono::seconds(wait_s + 20)).has_value()) << pub->output();
+    // Both must end cleanly: with security on, a process that left its domain to Cyclone's own
+    // finalisation crashed at exit in OpenSSL (docs/design.md, "A domain goes with its last
+    // participant").
+    EXPECT_EQ(pub->wait_exit(std::chrono::seconds(wait_s + 20)), 0) << pub->output();
     const auto received = line_value(*sub, "received", std::chrono::seconds(wait_s + 20));
     EXPECT_TRUE(received.has_value()) << sub->output();
+    EXPECT_EQ(sub->wait_exit(20s), 0) << sub->output();
     return received.value_or(-1);
   }
 
