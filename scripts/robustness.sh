@@ -2,24 +2,26 @@
 # The robustness measure of docs/vision.md: the mean success AUC of each tracker over many runs per
 # development sequence, so that a change is judged by more than one draw of a single run. For
 # otb_crossing and vot_bag, on the plain sequence and on each of the evaluator's degraded copies
-# (noise, blur, dark, jpeg, half), it runs `superion-eval track --tre --sre --json` and averages 16
-# runs: the plain (OPE) run, TRE's 7 later starts and SRE's 8 perturbed boxes. A copy on which SRE
-# cannot start (a box scaled below the 8 px DAT needs, as Crossing's at half size) is averaged over
-# its OPE and TRE runs only, and the table says so.
+# (noise, blur, dark, jpeg, half, gray, occlude, and the reordered reverse and fast), it runs
+# `superion-eval track --tre --sre --json` and averages 16 runs: the plain (OPE) run, TRE's 7 later
+# starts and SRE's 8 perturbed boxes. A copy on which SRE cannot start (a box scaled below the 8 px
+# DAT needs, as Crossing's at half size) is averaged over its OPE and TRE runs only, and the table
+# says so.
 #
 #   scripts/robustness.sh [DATA_DIR]
 #
 # DATA_DIR as for scripts/plot-tracking.sh (default $SUPERION_DATA_DIR, else ../shared/data beside
 # the repo; without it the script says so and exits 0). Environment:
 #   TRACKERS    comma-separated (default dat)
-#   CONDITIONS  space-separated copies (default "none noise blur dark jpeg half"; none: the plain one)
+#   CONDITIONS  space-separated copies (default
+#               "none noise blur dark jpeg half gray occlude reverse fast"; none: the plain one)
 #   JOBS        evaluator processes at once (default 1; AUCs do not depend on it, fps do)
 # Prints one line per sequence, copy and tracker, then each tracker's mean per sequence and over
 # both. Needs jq.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 trackers=${TRACKERS:-dat}
-conditions=${CONDITIONS:-none noise blur dark jpeg half}
+conditions=${CONDITIONS:-none noise blur dark jpeg half gray occlude reverse fast}
 jobs=${JOBS:-1}
 
 tool=robustness
@@ -77,7 +79,7 @@ fi
 per_run='(.runs // [.])[] | [.tracker, ([.success_auc] + ((.tre.runs // [])[1:] | map(.success_auc))
   + ((.sre.runs // []) | map(.success_auc)))] | "\(.[0]) \(.[1] | length) \(.[1] | add / length)"'
 echo "robustness: $(date -u +%FT%TZ), $(uptime | sed 's/.*load/load/'), trackers $trackers"
-printf '%-13s %-6s %-14s %5s %s\n' sequence copy tracker runs "mean AUC"
+printf '%-13s %-8s %-14s %5s %s\n' sequence copy tracker runs "mean AUC"
 summary=$out/summary.txt
 for name in "${names[@]}"; do
   for copy in $conditions; do
@@ -85,7 +87,7 @@ for name in "${names[@]}"; do
     note=""
     [ -e "$out/$name.$copy.nosre" ] && note=" (no SRE: $(cat "$out/$name.$copy.nosre"))"
     jq -r "$per_run" "$out/$name.$copy.json" | while read -r tracker runs mean; do
-      printf '%-13s %-6s %-14s %5s %.3f%s\n' "$name" "$copy" "$tracker" "$runs" "$mean" "$note"
+      printf '%-13s %-8s %-14s %5s %.3f%s\n' "$name" "$copy" "$tracker" "$runs" "$mean" "$note"
       echo "$name $tracker $mean" >>"$summary"
     done
   done

@@ -137,8 +137,14 @@ TEST(EvalDegrade, EveryKindKeepsTheFrameUsableAndTheTruthUnchanged) {
     const Result<Degradation> d = Degradation::parse(kind);
     ASSERT_TRUE(d.is_ok()) << kind;
     EXPECT_EQ(d.value().spec(), kind);
-    const cv::Mat out = d.value().apply(frame, 7);
+    const cv::Mat out = d.value().apply(frame, 20, target);  // frame 20: an occluded one
     EXPECT_EQ(out.type(), frame.type()) << kind;
+    if (reorders_frames(kind)) {  // the order changes (EvalDegrade.ReverseAndFast...), not the pixels
+      EXPECT_EQ(cv::norm(out, frame, cv::NORM_INF), 0.0) << kind;
+      EXPECT_EQ(*d.value().box(target, frame.size()), target) << kind;
+      continue;
+    }
+    EXPECT_EQ(d.value().order(5), (std::vector<std::size_t>{0, 1, 2, 3, 4})) << kind;
     if (kind == "half") continue;
     EXPECT_EQ(out.size(), frame.size()) << kind;
     EXPECT_EQ(*d.value().box(target, frame.size()), target) << kind;
@@ -161,6 +167,62 @@ TEST(EvalDegrade, EveryKindKeepsTheFrameUsableAndTheTruthUnchanged) {
   EXPECT_FALSE(Degradation::parse("fog").is_ok());
   EXPECT_NE(Degradation::parse("noise,fog").error().find("known: noise"), std::string::npos);
   EXPECT_TRUE(Degradation::parse("").value().empty());
+}
+
+TEST(EvalDegrade, OccludeCoversTheGrownTruthBoxOnEightFramesOfEveryForty) {
+  cv::Mat frame(90, 120, CV_8UC3);
+  cv::randu(frame, 0, 255);
+  const cv::Rect2d target{40, 30, 20, 10};
+  const cv::Rect grown{38, 29, 24, 12};  // 20 % larger, same centre
+  const Degradation occlude = Degradation::parse("occlude").value();
+  cv::Mat outside = cv::Mat::ones(frame.size(), CV_8UC1);
+  outside(grown).setTo(0);
+  for (const std::size_t index : {std::size_t(0), std::size_t(19), std::size_t(28), std::size_t(39), std::size_t(59)}) {
+    EXPECT_EQ(cv::norm(occlude.apply(frame, index, target), frame, cv::NORM_INF), 0.0) << index;
+  }
+  const cv::Mat first = occlude.apply(frame, 20, target);
+  for (const std::size_t index : {std::size_t(20), std::size_t(27), std::size_t(60), std::size_t(67)}) {
+    const cv::Mat out = occlude.apply(frame, index, target);
+    EXPECT_EQ(cv::norm(out, frame, cv::NORM_INF, outside), 0.0) << index;  // nothing else touched
+    EXPECT_EQ(cv::norm(out(grown), first(grown), cv::NORM_INF), 0.0) << index;  // the same occluder
+    // The occluder is grey, of mid levels, and hides the target entirely.
+    std::vector<cv::Mat> channels;
+    cv::split(out(grown), channels);
+    EXPECT_EQ(cv::norm(channels[0], channels[2], cv::NORM_INF), 0.0);
+    double lo = 0, hi = 0;
+    cv::minMaxLoc(channels[1], &lo, &hi);
+    EXPECT_GE(lo, 60.0);
+    EXPECT_LE(hi, 160.0);
+    EXPECT_GT(cv::norm(out(grown), frame(grown), cv::NORM_L1), 0.0);
+  }
+  EXPECT_EQ(cv::norm(occlude.apply(frame, 20, std::nullopt), frame, cv::NORM_INF), 0.0);  // no box: nothing
+  // After "half" the occluder covers the halved box, before it the box it becomes: either way the
+  // target of the half-size frame is hidden.
+  const Degradation half = Degradation::parse("half").value();
+  const cv::Rect half_box{20, 15, 10, 5};
+  for (const char* chain : {"half,occlude", "occlude,half"}) {
+    const cv::Mat out = Degradation::parse(chain).value().apply(frame, 21, target);
+    const cv::Mat plain = half.apply(frame, 21);
+    ASSERT_EQ(out.size(), plain.size()) << chain;
+    EXPECT_GT(cv::norm(out(half_box), plain(half_box), cv::NORM_L1), 100.0 * 3 * 0.5) << chain;
+    EXPECT_EQ(cv::norm(out(cv::Rect(0, 0, 15, 45)), plain(cv::Rect(0, 0, 15, 45)), cv::NORM_INF), 0.0) << chain;
+  }
+}
+
+TEST(EvalDegrade, ReverseAndFastReorderTheFramesInTheOrderOfTheChain) {
+  using Order = std::vector<std::size_t>;
+  EXPECT_EQ(Degradation::parse("reverse").value().order(5), (Order{4, 3, 2, 1, 0}));
+  EXPECT_EQ(Degradation::parse("fast").value().order(5), (Order{0, 2, 4}));
+  EXPECT_EQ(Degradation::parse("fast").value().order(6), (Order{0, 2, 4}));
+  // Left to right: every second frame of the reversed sequence starts at its last frame; the
+  // reversed fast copy ends at its first.
+  EXPECT_EQ(Degradation::parse("reverse,fast").value().order(6), (Order{5, 3, 1}));
+  EXPECT_EQ(Degradation::parse("fast,reverse").value().order(6), (Order{4, 2, 0}));
+  EXPECT_EQ(Degradation::parse("fast,fast").value().order(9), (Order{0, 4, 8}));
+  EXPECT_EQ(Degradation::parse("noise,reverse").value().spec(), "noise,reverse");
+  EXPECT_TRUE(Degradation::parse("reverse").value().order(0).empty());
+  EXPECT_EQ(Degradation::parse("fast").value().order(1), (Order{0}));
+  EXPECT_FALSE(reorders_frames("half"));
 }
 
 // ---- success plot -------------------------------------------------------------------------------
@@ -432,7 +494,7 @@ TEST_F(EvalTrack, TreAndSreRunCountsAndTreFirstRunIsThePlainRun) {
 
 TEST_F(EvalTrack, DegradedCopiesAreTrackedAndReported) {
   const fs::path seq = make_sequence(work_, "synthetic");
-  for (const std::string kind : {"noise", "blur", "dark", "jpeg", "half"}) {
+  for (const std::string kind : {"noise", "blur", "dark", "jpeg", "half", "occlude"}) {
     const json::Value v =
         parse_output(run_eval("track --sequence " + seq.string() + " --tracker kcf --json --degrade " + kind, work_));
     ASSERT_NE(v.find("degrade"), nullptr) << kind;
@@ -441,6 +503,27 @@ TEST_F(EvalTrack, DegradedCopiesAreTrackedAndReported) {
     expect_curves_consistent(v);
     // Mild degradations of an easy sequence: still tracked (the truth was scaled with "half").
     EXPECT_GT(v.find("success_auc")->as_number(), 0.4) << kind;
+  }
+  // Reordered copies: reverse plays all 40 frames from the last (39 with a box, frame 25 has none),
+  // fast every second one (frames 0, 2, ..., 38: 20, all with a box). The tracker starts on the
+  // copy's first frame with the truth's box there, and it still follows the patch.
+  for (const auto& [kind, frames, scored] : {std::tuple{"reverse", 40.0, 39.0}, std::tuple{"fast", 20.0, 20.0}}) {
+    const fs::path boxes = work_ / kind;
+    const json::Value v = parse_output(run_eval("track --sequence " + seq.string() + " --tracker kcf --json --boxes " +
+                                                    boxes.string() + " --degrade " + kind,
+                                                work_));
+    EXPECT_EQ(v.find("degrade")->as_string(), kind);
+    EXPECT_DOUBLE_EQ(v.find("frames")->as_number(), frames) << kind;
+    EXPECT_DOUBLE_EQ(v.find("scored_frames")->as_number(), scored) << kind;
+    expect_curves_consistent(v);
+    EXPECT_GT(v.find("success_auc")->as_number(), 0.4) << kind;
+    std::ifstream in(boxes / "kcf.txt");
+    std::string first_row;
+    std::getline(in, first_row);
+    // The first box is the start: the last frame's truth (x 30 + 1.5 * 39 rounded, y 40 + 19,
+    // 1-based) for reverse, the first frame's for fast.
+    const std::string first_xy = first_row.substr(0, first_row.find(',', first_row.find(',') + 1));
+    EXPECT_EQ(first_xy, std::string(kind) == "reverse" ? "90.00,60.00" : "31.00,41.00") << kind << ": " << first_row;
   }
   const Output text = run_eval("track --sequence " + seq.string() + " --tracker kcf --degrade half,noise", work_);
   EXPECT_EQ(text.exit_code, 0) << text.err;

@@ -39,7 +39,11 @@ cv::Rect2d perturb(const cv::Rect2d& box, const SrePerturbation& p) {
   return {cx - w / 2, cy - h / 2, w, h};
 }
 
-std::vector<std::string> degrade_names() { return {"noise", "blur", "dark", "jpeg", "half", "gray"}; }
+std::vector<std::string> degrade_names() {
+  return {"noise", "blur", "dark", "jpeg", "half", "gray", "occlude", "reverse", "fast"};
+}
+
+bool reorders_frames(std::string_view kind) { return kind == "reverse" || kind == "fast"; }
 
 Result<Degradation> Degradation::parse(std::string_view spec) {
   Degradation d;
@@ -68,11 +72,36 @@ namespace {
 
 cv::Size half_size(const cv::Size& s) { return {std::max(1, s.width / 2), std::max(1, s.height / 2)}; }
 
+cv::Mat occluded(const cv::Mat& frame, const cv::Rect2d& box) {
+  const double grow = 0.2;
+  const cv::Rect2d grown{box.x - box.width * grow / 2, box.y - box.height * grow / 2, box.width * (1 + grow),
+                         box.height * (1 + grow)};
+  const cv::Rect cover = cv::Rect(grown) & cv::Rect(0, 0, frame.cols, frame.rows);
+  if (cover.empty()) return frame;
+  // The same texture in every frame and run: an object in front of the target, of no colour.
+  cv::Mat texture(cover.size(), CV_8UC1);
+  cv::RNG rng(0x0cc1ULL);
+  rng.fill(texture, cv::RNG::UNIFORM, 60, 160);
+  cv::GaussianBlur(texture, texture, {5, 5}, 0.0);
+  cv::Mat same_type;
+  if (frame.channels() == 1) {
+    same_type = texture;
+  } else {
+    cv::cvtColor(texture, same_type, frame.channels() == 4 ? cv::COLOR_GRAY2BGRA : cv::COLOR_GRAY2BGR);
+  }
+  if (frame.depth() != CV_8U) same_type.convertTo(same_type, frame.depth(), frame.depth() == CV_16U ? 256.0 : 1.0);
+  cv::Mat out = frame.clone();
+  same_type.copyTo(out(cover));
+  return out;
+}
+
 }  // namespace
 
-cv::Mat Degradation::apply(const cv::Mat& frame, std::size_t index) const {
+cv::Mat Degradation::apply(const cv::Mat& frame, std::size_t index, const std::optional<cv::Rect2d>& truth) const {
   cv::Mat out = frame;
+  std::optional<cv::Rect2d> box = truth;  // in the coordinates of `out`
   for (const std::string& kind : kinds_) {
+    if (reorders_frames(kind)) continue;  // the order, not the pixels (order())
     cv::Mat next;
     if (kind == "noise") {
       cv::Mat noise(out.size(), CV_32FC(out.channels()));
@@ -94,7 +123,15 @@ cv::Mat Degradation::apply(const cv::Mat& frame, std::size_t index) const {
       cv::imencode(".jpg", eight, bytes, {cv::IMWRITE_JPEG_QUALITY, 20});
       next = cv::imdecode(bytes, eight.channels() == 1 ? cv::IMREAD_GRAYSCALE : cv::IMREAD_COLOR);
     } else if (kind == "half") {
-      cv::resize(out, next, half_size(out.size()), 0.0, 0.0, cv::INTER_AREA);
+      const cv::Size h = half_size(out.size());
+      if (box) {
+        const double sx = double(h.width) / double(out.cols), sy = double(h.height) / double(out.rows);
+        box = cv::Rect2d{box->x * sx, box->y * sy, box->width * sx, box->height * sy};
+      }
+      cv::resize(out, next, h, 0.0, 0.0, cv::INTER_AREA);
+    } else if (kind == "occlude") {
+      const std::size_t phase = index % 40;
+      next = box && phase >= 20 && phase < 28 ? occluded(out, *box) : out;
     } else if (kind == "gray") {
       // The grey level in every channel: what a grey sequence decodes to as colour (most of OTB's).
       if (out.channels() >= 3) {
@@ -116,6 +153,21 @@ cv::Size Degradation::size(const cv::Size& original) const {
     if (kind == "half") s = half_size(s);
   }
   return s;
+}
+
+std::vector<std::size_t> Degradation::order(std::size_t count) const {
+  std::vector<std::size_t> frames(count);
+  for (std::size_t i = 0; i < count; ++i) frames[i] = i;
+  for (const std::string& kind : kinds_) {
+    if (kind == "reverse") {
+      std::reverse(frames.begin(), frames.end());
+    } else if (kind == "fast") {
+      std::vector<std::size_t> every_second;
+      for (std::size_t i = 0; i < frames.size(); i += 2) every_second.push_back(frames[i]);
+      frames = std::move(every_second);
+    }
+  }
+  return frames;
 }
 
 std::optional<cv::Rect2d> Degradation::box(const std::optional<cv::Rect2d>& box, const cv::Size& original) const {

@@ -256,13 +256,14 @@ struct Sequence {
   std::size_t first = 0;                         // first frame with a box: the operator's ROI
   std::size_t frames = 0;
   Degradation degrade;  // applied to every decoded frame; truth is already in its coordinates
+  std::vector<std::optional<cv::Rect2d>> original_truth;  // in the decoded frames' coordinates (occlude)
 };
 
 // Frame i as the trackers see it: decoded, then degraded.
 cv::Mat load_frame(const Sequence& seq, std::size_t i) {
   cv::Mat frame = cv::imread(seq.images[i].string(), cv::IMREAD_UNCHANGED);
   if (frame.empty()) fail("cannot decode " + seq.images[i].string());
-  return seq.degrade.empty() ? frame : seq.degrade.apply(frame, i);
+  return seq.degrade.empty() ? frame : seq.degrade.apply(frame, i, seq.original_truth[i]);
 }
 
 Sequence load_sequence(const TrackArgs& args) {
@@ -283,16 +284,32 @@ Sequence load_sequence(const TrackArgs& args) {
   Result<Degradation> degrade = Degradation::parse(args.degrade);
   if (!degrade) fail("--degrade: " + degrade.error());
   seq.degrade = std::move(degrade).value();
+  seq.original_truth = seq.truth;
   if (!seq.degrade.empty()) {
     // The ground truth in the degraded frames' coordinates (OTB frames all have one size).
     const cv::Mat first_image = cv::imread(seq.images.front().string(), cv::IMREAD_UNCHANGED);
     if (first_image.empty()) fail("cannot decode " + seq.images.front().string());
     for (std::optional<cv::Rect2d>& box : seq.truth) box = seq.degrade.box(box, first_image.size());
   }
-  const std::size_t available = std::min(seq.images.size(), seq.truth.size());
+  std::size_t available = std::min(seq.images.size(), seq.truth.size());
   if (seq.images.size() != seq.truth.size()) {
     std::cerr << "superion-eval: " << seq.images.size() << " images and " << seq.truth.size()
               << " ground-truth rows; using the first " << available << "\n";
+  }
+  if (!seq.degrade.empty()) {
+    // reverse, fast: the copy's frames, and their truth, in the order it plays them.
+    const std::vector<std::size_t> order = seq.degrade.order(available);
+    std::vector<fs::path> played_images;
+    Truth played_truth, played_original;
+    for (const std::size_t i : order) {
+      played_images.push_back(seq.images[i]);
+      played_truth.push_back(seq.truth[i]);
+      played_original.push_back(seq.original_truth[i]);
+    }
+    seq.images = std::move(played_images);
+    seq.truth = std::move(played_truth);
+    seq.original_truth = std::move(played_original);
+    available = order.size();
   }
   while (seq.first < available && !seq.truth[seq.first]) ++seq.first;
   if (seq.first == available) fail("ground truth has no box");
@@ -844,7 +861,8 @@ void add_vision_commands(CLI::App& app) {
   track->add_flag("--sre", track_args->sre,
                   "also OTB spatial robustness: first box shifted -/+10 % in x and y, scaled 0.9 / 1.1 (8 runs, mean AUC)");
   track->add_option("--degrade", track_args->degrade,
-                    "track a degraded copy made in memory: noise, blur, dark, jpeg, half, gray (comma-separate to chain)");
+                    "track a degraded copy made in memory: noise, blur, dark, jpeg, half, gray, occlude (8 of every 40 "
+                    "frames), reverse (played backwards), fast (every second frame); comma-separate to chain");
   track->add_option("--baseline", track_args->baseline, "tracker the others are compared with (several trackers)");
   track->add_option("--boxes", track_args->boxes_dir,
                     "write each tracker's boxes of the plain run to DIR/<tracker>.txt (OTB format, 1-based x,y,w,h)");
