@@ -137,7 +137,7 @@ TEST(EvalDegrade, EveryKindKeepsTheFrameUsableAndTheTruthUnchanged) {
     const Result<Degradation> d = Degradation::parse(kind);
     ASSERT_TRUE(d.is_ok()) << kind;
     EXPECT_EQ(d.value().spec(), kind);
-    const cv::Mat out = d.value().apply(frame, 20, target);  // frame 20: an occluded one
+    const cv::Mat out = d.value().apply(frame, 7, target, 20);  // a run's 21st frame: an occluded one
     EXPECT_EQ(out.type(), frame.type()) << kind;
     if (reorders_frames(kind)) {  // the order changes (EvalDegrade.ReverseAndFast...), not the pixels
       EXPECT_EQ(cv::norm(out, frame, cv::NORM_INF), 0.0) << kind;
@@ -169,7 +169,7 @@ TEST(EvalDegrade, EveryKindKeepsTheFrameUsableAndTheTruthUnchanged) {
   EXPECT_TRUE(Degradation::parse("").value().empty());
 }
 
-TEST(EvalDegrade, OccludeCoversTheGrownTruthBoxOnEightFramesOfEveryForty) {
+TEST(EvalDegrade, OccludeCoversTheGrownTruthBoxOnEightFramesOfEveryFortyOfARun) {
   cv::Mat frame(90, 120, CV_8UC3);
   cv::randu(frame, 0, 255);
   const cv::Rect2d target{40, 30, 20, 10};
@@ -178,11 +178,13 @@ TEST(EvalDegrade, OccludeCoversTheGrownTruthBoxOnEightFramesOfEveryForty) {
   cv::Mat outside = cv::Mat::ones(frame.size(), CV_8UC1);
   outside(grown).setTo(0);
   for (const std::size_t index : {std::size_t(0), std::size_t(19), std::size_t(28), std::size_t(39), std::size_t(59)}) {
-    EXPECT_EQ(cv::norm(occlude.apply(frame, index, target), frame, cv::NORM_INF), 0.0) << index;
+    EXPECT_EQ(cv::norm(occlude.apply(frame, 1000 + index, target, index), frame, cv::NORM_INF), 0.0) << index;
   }
-  const cv::Mat first = occlude.apply(frame, 20, target);
+  // Counted from the run's start, not the sequence's: a run started at frame 20 sees its target.
+  EXPECT_EQ(cv::norm(occlude.apply(frame, 20, target, 0), frame, cv::NORM_INF), 0.0);
+  const cv::Mat first = occlude.apply(frame, 3, target, 20);
   for (const std::size_t index : {std::size_t(20), std::size_t(27), std::size_t(60), std::size_t(67)}) {
-    const cv::Mat out = occlude.apply(frame, index, target);
+    const cv::Mat out = occlude.apply(frame, 1000 + index, target, index);
     EXPECT_EQ(cv::norm(out, frame, cv::NORM_INF, outside), 0.0) << index;  // nothing else touched
     EXPECT_EQ(cv::norm(out(grown), first(grown), cv::NORM_INF), 0.0) << index;  // the same occluder
     // The occluder is grey, of mid levels, and hides the target entirely.
@@ -195,13 +197,13 @@ TEST(EvalDegrade, OccludeCoversTheGrownTruthBoxOnEightFramesOfEveryForty) {
     EXPECT_LE(hi, 160.0);
     EXPECT_GT(cv::norm(out(grown), frame(grown), cv::NORM_L1), 0.0);
   }
-  EXPECT_EQ(cv::norm(occlude.apply(frame, 20, std::nullopt), frame, cv::NORM_INF), 0.0);  // no box: nothing
+  EXPECT_EQ(cv::norm(occlude.apply(frame, 20, std::nullopt, 20), frame, cv::NORM_INF), 0.0);  // no box: nothing
   // After "half" the occluder covers the halved box, before it the box it becomes: either way the
   // target of the half-size frame is hidden.
   const Degradation half = Degradation::parse("half").value();
   const cv::Rect half_box{20, 15, 10, 5};
   for (const char* chain : {"half,occlude", "occlude,half"}) {
-    const cv::Mat out = Degradation::parse(chain).value().apply(frame, 21, target);
+    const cv::Mat out = Degradation::parse(chain).value().apply(frame, 21, target, 21);
     const cv::Mat plain = half.apply(frame, 21);
     ASSERT_EQ(out.size(), plain.size()) << chain;
     EXPECT_GT(cv::norm(out(half_box), plain(half_box), cv::NORM_L1), 100.0 * 3 * 0.5) << chain;

@@ -97,7 +97,8 @@ cv::Mat occluded(const cv::Mat& frame, const cv::Rect2d& box) {
 
 }  // namespace
 
-cv::Mat Degradation::apply(const cv::Mat& frame, std::size_t index, const std::optional<cv::Rect2d>& truth) const {
+cv::Mat Degradation::apply(const cv::Mat& frame, std::size_t index, const std::optional<cv::Rect2d>& truth,
+                           std::size_t since_start) const {
   cv::Mat out = frame;
   std::optional<cv::Rect2d> box = truth;  // in the coordinates of `out`
   for (const std::string& kind : kinds_) {
@@ -130,7 +131,7 @@ cv::Mat Degradation::apply(const cv::Mat& frame, std::size_t index, const std::o
       }
       cv::resize(out, next, h, 0.0, 0.0, cv::INTER_AREA);
     } else if (kind == "occlude") {
-      const std::size_t phase = index % 40;
+      const std::size_t phase = since_start % 40;
       next = box && phase >= 20 && phase < 28 ? occluded(out, *box) : out;
     } else if (kind == "gray") {
       // The grey level in every channel: what a grey sequence decodes to as colour (most of OTB's).

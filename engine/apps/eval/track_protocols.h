@@ -6,10 +6,10 @@
 //   SRE  spatial robustness: the first box shifted by +-10 % of its width and height and scaled by
 //        0.9 or 1.1 about its centre (every combination: 8 runs);
 //   degrade  noise, blur, dark, jpeg, half, gray, occlude (see degrade_names()), applied to every
-//        frame after decoding; "half" also scales the ground truth. Two more kinds change the order of the
-//        frames instead of their pixels: reverse and fast. They stand in for sequences not seen:
-//        played backwards, the tracker starts on another view of the target and meets each change
-//        the other way round; fast doubles every motion between frames.
+//        frame after decoding; "half" also scales the ground truth. Two more kinds change the
+//        order of the frames instead of their pixels: reverse and fast. They stand in for
+//        sequences not seen: played backwards, the tracker starts on another view of the target
+//        and meets each change the other way round; fast doubles every motion between frames.
 #include <opencv2/core.hpp>
 
 #include <cstddef>
@@ -49,10 +49,12 @@ class Degradation {
   [[nodiscard]] bool empty() const { return kinds_.empty(); }
   [[nodiscard]] std::string spec() const;  // "noise,half"; "" when empty
   // The degraded copy of frame `index` of the copy (the noise is seeded by the index, so every run
-  // over a sequence sees the same noise). `truth` is the frame's ground truth in the original
-  // frame's coordinates: "occlude" covers it (and does nothing without one).
+  // over a sequence sees the same noise). For "occlude": `truth` is the frame's ground truth in
+  // the original frame's coordinates (without one nothing is covered) and `since_start` the
+  // frame's place in its run, 0 at the tracker's first frame, which is never covered.
   [[nodiscard]] cv::Mat apply(const cv::Mat& frame, std::size_t index,
-                              const std::optional<cv::Rect2d>& truth = std::nullopt) const;
+                              const std::optional<cv::Rect2d>& truth = std::nullopt,
+                              std::size_t since_start = 0) const;
   // The ground truth of a frame of `original` size in the degraded frame's coordinates.
   [[nodiscard]] std::optional<cv::Rect2d> box(const std::optional<cv::Rect2d>& box, const cv::Size& original) const;
   [[nodiscard]] cv::Size size(const cv::Size& original) const;
@@ -66,9 +68,9 @@ class Degradation {
 
 // noise (gaussian, sigma 10 grey levels), blur (gaussian 5x5), dark (x0.5 brightness), jpeg
 // (re-encoded at quality 20), half (half resolution, ground truth scaled), gray (the grey level in
-// every channel; a grey frame is left as it is), occlude (frames 20-27 of every 40 of the copy have
-// the ground-truth box, grown by 20 %, covered by a fixed grey texture: a full occlusion of 8 frames,
-// scored as usual); reverse (the last frame first, so the tracker starts from the last box) and fast
+// every channel; a grey frame is left as it is), occlude (frames 20-27 of every 40 of a run, counted
+// from the tracker's first frame, have the ground-truth box, grown by 20 %, covered by a fixed grey
+// texture: a full occlusion of 8 frames, scored as usual; every run starts on a clear view); reverse (the last frame first, so the tracker starts from the last box) and fast
 // (every second frame, from the first), which leave the pixels alone.
 std::vector<std::string> degrade_names();
 // Whether `kind` reorders the frames (reverse, fast) rather than changing each one.

@@ -259,11 +259,11 @@ struct Sequence {
   std::vector<std::optional<cv::Rect2d>> original_truth;  // in the decoded frames' coordinates (occlude)
 };
 
-// Frame i as the trackers see it: decoded, then degraded.
-cv::Mat load_frame(const Sequence& seq, std::size_t i) {
+// Frame i as the trackers see it in a run that started at frame `start`: decoded, then degraded.
+cv::Mat load_frame(const Sequence& seq, std::size_t i, std::size_t start) {
   cv::Mat frame = cv::imread(seq.images[i].string(), cv::IMREAD_UNCHANGED);
   if (frame.empty()) fail("cannot decode " + seq.images[i].string());
-  return seq.degrade.empty() ? frame : seq.degrade.apply(frame, i, seq.original_truth[i]);
+  return seq.degrade.empty() ? frame : seq.degrade.apply(frame, i, seq.original_truth[i], i - start);
 }
 
 Sequence load_sequence(const TrackArgs& args) {
@@ -351,7 +351,7 @@ TrackRun run_tracker(const Sequence& seq, const std::string& name, std::size_t s
   std::vector<double> ious, errors;
   double time_ms = 0.0, cpu_ms = 0.0;
   for (std::size_t i = start; i < end; ++i) {
-    const cv::Mat frame = load_frame(seq, i);  // decoded (and degraded) before timing
+    const cv::Mat frame = load_frame(seq, i, start);  // decoded (and degraded) before timing
     std::optional<cv::Rect2d> box;
     const double cpu_start = thread_cpu_ms();
     const Clock::time_point start_time = Clock::now();
