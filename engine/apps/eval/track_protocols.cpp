@@ -72,10 +72,15 @@ namespace {
 
 cv::Size half_size(const cv::Size& s) { return {std::max(1, s.width / 2), std::max(1, s.height / 2)}; }
 
+// `box` in a frame of size `from` resized to `to`.
+cv::Rect2d resized_box(const cv::Rect2d& box, const cv::Size& from, const cv::Size& to) {
+  const double sx = double(to.width) / double(from.width);
+  const double sy = double(to.height) / double(from.height);
+  return {box.x * sx, box.y * sy, box.width * sx, box.height * sy};
+}
+
 cv::Mat occluded(const cv::Mat& frame, const cv::Rect2d& box) {
-  const double grow = 0.2;
-  const cv::Rect2d grown{box.x - box.width * grow / 2, box.y - box.height * grow / 2, box.width * (1 + grow),
-                         box.height * (1 + grow)};
+  const cv::Rect2d grown = perturb(box, {0.0, 0.0, 1.2});  // 20 % larger about its centre
   const cv::Rect cover = cv::Rect(grown) & cv::Rect(0, 0, frame.cols, frame.rows);
   if (cover.empty()) return frame;
   // The same texture in every frame and run: an object in front of the target, of no colour.
@@ -125,10 +130,7 @@ cv::Mat Degradation::apply(const cv::Mat& frame, std::size_t index, const std::o
       next = cv::imdecode(bytes, eight.channels() == 1 ? cv::IMREAD_GRAYSCALE : cv::IMREAD_COLOR);
     } else if (kind == "half") {
       const cv::Size h = half_size(out.size());
-      if (box) {
-        const double sx = double(h.width) / double(out.cols), sy = double(h.height) / double(out.rows);
-        box = cv::Rect2d{box->x * sx, box->y * sy, box->width * sx, box->height * sy};
-      }
+      if (box) box = resized_box(*box, out.size(), h);
       cv::resize(out, next, h, 0.0, 0.0, cv::INTER_AREA);
     } else if (kind == "occlude") {
       const std::size_t phase = since_start % 40;
@@ -178,9 +180,7 @@ std::optional<cv::Rect2d> Degradation::box(const std::optional<cv::Rect2d>& box,
   for (const std::string& kind : kinds_) {
     if (kind != "half") continue;
     const cv::Size h = half_size(s);
-    const double sx = double(h.width) / double(s.width);
-    const double sy = double(h.height) / double(s.height);
-    b = {b.x * sx, b.y * sy, b.width * sx, b.height * sy};
+    b = resized_box(b, s, h);
     s = h;
   }
   return b;
