@@ -83,7 +83,8 @@ cv::Mat occluded(const cv::Mat& frame, const cv::Rect2d& box) {
   const cv::Rect2d grown = perturb(box, {0.0, 0.0, 1.2});  // 20 % larger about its centre
   const cv::Rect cover = cv::Rect(grown) & cv::Rect(0, 0, frame.cols, frame.rows);
   if (cover.empty()) return frame;
-  // The same texture in every frame and run: an object in front of the target, of no colour.
+  // Drawn from one seed: the same texture for a box of the same size in every frame and run, an
+  // object of no colour in front of the target (its pattern changes when the box does).
   cv::Mat texture(cover.size(), CV_8UC1);
   cv::RNG rng(0x0cc1ULL);
   rng.fill(texture, cv::RNG::UNIFORM, 60, 160);

@@ -69,7 +69,7 @@ class Degradation {
 // noise (gaussian, sigma 10 grey levels), blur (gaussian 5x5), dark (x0.5 brightness), jpeg
 // (re-encoded at quality 20), half (half resolution, ground truth scaled), gray (the grey level in
 // every channel; a grey frame is left as it is), occlude (frames 20-27 of every 40 of a run, counted
-// from the tracker's first frame, have the ground-truth box, grown by 20 %, covered by a fixed grey
+// from the tracker's first frame, have the ground-truth box, grown by 20 %, covered by a seeded grey
 // texture: a full occlusion of 8 frames, scored as usual; every run starts on a clear view); reverse (the last frame first, so the tracker starts from the last box) and fast
 // (every second frame, from the first), which leave the pixels alone.
 std::vector<std::string> degrade_names();
