@@ -70,8 +70,9 @@ class Degradation {
 // (re-encoded at quality 20), half (half resolution, ground truth scaled), gray (the grey level in
 // every channel; a grey frame is left as it is), occlude (frames 20-27 of every 40 of a run, counted
 // from the tracker's first frame, have the ground-truth box, grown by 20 %, covered by a seeded grey
-// texture: a full occlusion of 8 frames, scored as usual; every run starts on a clear view); reverse (the last frame first, so the tracker starts from the last box) and fast
-// (every second frame, from the first), which leave the pixels alone.
+// texture: a full occlusion of 8 frames, scored as usual; every run starts on a clear view);
+// reverse (the last frame first, so the tracker starts from the last box) and fast (every second
+// frame, from the first), which leave the pixels alone.
 std::vector<std::string> degrade_names();
 // Whether `kind` reorders the frames (reverse, fast) rather than changing each one.
 bool reorders_frames(std::string_view kind);
