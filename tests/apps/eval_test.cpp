@@ -134,8 +134,9 @@ TEST(EvalDegrade, EveryKindKeepsTheFrameUsableAndTheTruthUnchanged) {
   cv::randu(frame, 60, 200);
   const cv::Rect2d target{5, 6, 30, 20};
   for (const std::string& kind : degrade_names()) {
-    const Result<Degradation> d = Degradation::parse(kind);
+    Result<Degradation> d = Degradation::parse(kind);
     ASSERT_TRUE(d.is_ok()) << kind;
+    if (kind == "edge") continue;  // it crops (EvalDegrade.EdgeCutsTheViewWhereTheTargetTravels)
     EXPECT_EQ(d.value().spec(), kind);
     const cv::Mat out = d.value().apply(frame, 7, target, 20);  // a run's 21st frame: an occluded one
     EXPECT_EQ(out.type(), frame.type()) << kind;
@@ -209,6 +210,51 @@ TEST(EvalDegrade, OccludeCoversTheGrownTruthBoxOnEightFramesOfEveryFortyOfARun) 
     EXPECT_GT(cv::norm(out(half_box), plain(half_box), cv::NORM_L1), 100.0 * 3 * 0.5) << chain;
     EXPECT_EQ(cv::norm(out(cv::Rect(0, 0, 15, 45)), plain(cv::Rect(0, 0, 15, 45)), cv::NORM_INF), 0.0) << chain;
   }
+}
+
+TEST(EvalDegrade, EdgeCutsTheViewWhereTheTargetTravels) {
+  const cv::Size size{200, 100};
+  cv::Mat frame(size, CV_8UC3);
+  cv::randu(frame, 0, 255);
+  // The target starts at x 120 (centre 130) and travels left to centre 40, a little up and down:
+  // the left side is cut through that furthest centre.
+  Truth truth = {cv::Rect2d{120, 40, 20, 20}, std::nullopt, cv::Rect2d{70, 35, 20, 20}, cv::Rect2d{30, 45, 20, 20},
+                 cv::Rect2d{100, 40, 20, 20}};
+  Degradation edge = Degradation::parse("edge").value();
+  EXPECT_THROW((void)edge.size(size), std::logic_error);  // not fitted: no silent full frame
+  ASSERT_TRUE(edge.fit(truth, size, 0).is_ok());
+  EXPECT_EQ(edge.size(size), (cv::Size{160, 100}));
+  const cv::Mat out = edge.apply(frame, 3);
+  ASSERT_EQ(out.size(), edge.size(size));
+  EXPECT_EQ(cv::norm(out, frame(cv::Rect(40, 0, 160, 100)), cv::NORM_INF), 0.0);
+  // The truth shifted into the window and cut to it: the furthest box is half out of view.
+  EXPECT_EQ(*edge.box(truth[0], size), (cv::Rect2d{80, 40, 20, 20}));
+  EXPECT_EQ(*edge.box(truth[3], size), (cv::Rect2d{0, 45, 10, 20}));
+  EXPECT_FALSE(edge.box(cv::Rect2d{0, 40, 20, 20}, size).has_value());  // wholly out of view: absent
+  // Downwards furthest, from a start near the top; with "half" first, in the halved coordinates.
+  const Truth falling = {cv::Rect2d{10, 10, 20, 20}, cv::Rect2d{12, 70, 20, 20}};
+  ASSERT_TRUE(edge.fit(falling, size, 0).is_ok());
+  EXPECT_EQ(edge.size(size), (cv::Size{200, 80}));
+  Degradation half_edge = Degradation::parse("half,edge").value();
+  ASSERT_TRUE(half_edge.fit(falling, size, 0).is_ok());
+  EXPECT_EQ(half_edge.size(size), (cv::Size{100, 40}));
+  EXPECT_EQ(half_edge.apply(frame, 0).size(), (cv::Size{100, 40}));
+  // Played backwards the start is the last box, which travels up: the top is cut, through the
+  // furthest centre (y 20).
+  ASSERT_TRUE(edge.fit(falling, size, 1).is_ok());
+  EXPECT_EQ(edge.size(size), (cv::Size{200, 80}));
+  EXPECT_EQ(*edge.box(falling[1], size), (cv::Rect2d{12, 50, 20, 20}));
+  EXPECT_EQ(*edge.box(falling[0], size), (cv::Rect2d{10, 0, 20, 10}));
+  // A target that hardly travels: the cut would go through the start box, so it runs along it.
+  const Truth still = {cv::Rect2d{100, 40, 20, 20}, cv::Rect2d{95, 40, 20, 20}};
+  ASSERT_TRUE(edge.fit(still, size, 0).is_ok());
+  EXPECT_EQ(*edge.box(still[0], size), (cv::Rect2d{0, 40, 20, 20}));
+  EXPECT_EQ(*edge.box(still[1], size), (cv::Rect2d{0, 40, 15, 20}));
+  EXPECT_FALSE(edge.fit(Truth{std::nullopt}, size, 0).is_ok());
+  // Chains without "edge" need no fit, and fitting them changes nothing.
+  Degradation noise = Degradation::parse("noise").value();
+  EXPECT_TRUE(noise.fit(Truth{std::nullopt}, size, 0).is_ok());
+  EXPECT_EQ(noise.size(size), size);
 }
 
 TEST(EvalDegrade, ReverseAndFastReorderTheFramesInTheOrderOfTheChain) {
@@ -526,6 +572,30 @@ TEST_F(EvalTrack, DegradedCopiesAreTrackedAndReported) {
     // 1-based) for reverse, the first frame's for fast.
     const std::string first_xy = first_row.substr(0, first_row.find(',', first_row.find(',') + 1));
     EXPECT_EQ(first_xy, std::string(kind) == "reverse" ? "90.00,60.00" : "31.00,41.00") << kind << ": " << first_row;
+  }
+  // The view cut on the right, where the patch travels, through its last centre (x 89 + 14): the
+  // patch reaches the edge and half of it leaves the view; the truth is the part in view. DAT keeps
+  // the box its tracker vouches for at the border.
+  {
+    const fs::path boxes = work_ / "edge";
+    const json::Value v = parse_output(run_eval("track --sequence " + seq.string() + " --tracker kcf,dat --json --boxes " +
+                                                    boxes.string() + " --degrade edge",
+                                                work_));
+    EXPECT_EQ(v.find("degrade")->as_string(), "edge");
+    for (const json::Value& run : v.find("runs")->items()) {
+      const std::string tracker = run.find("tracker")->as_string();
+      EXPECT_DOUBLE_EQ(run.find("scored_frames")->as_number(), 39.0) << tracker;
+      EXPECT_DOUBLE_EQ(run.find("lost_frames")->as_number(), 0.0) << tracker;
+      EXPECT_GT(run.find("success_auc")->as_number(), 0.4) << tracker;
+      expect_curves_consistent(run);
+      std::ifstream in(boxes / (tracker + ".txt"));
+      std::string row, last;
+      while (std::getline(in, row)) last = row;
+      double x = 0, y = 0, w = 0, h = 0;
+      ASSERT_EQ(std::sscanf(last.c_str(), "%lf,%lf,%lf,%lf", &x, &y, &w, &h), 4) << last;
+      EXPECT_LE(x - 1 + w, 103.0 + 1e-6) << tracker << ": " << last;  // inside the 103 px wide view
+      EXPECT_GT(x - 1 + w, 100.0) << tracker << ": " << last;         // and at its edge
+    }
   }
   const Output text = run_eval("track --sequence " + seq.string() + " --tracker kcf --degrade half,noise", work_);
   EXPECT_EQ(text.exit_code, 0) << text.err;

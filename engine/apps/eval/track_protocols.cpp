@@ -4,7 +4,9 @@
 #include <opencv2/imgproc.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <sstream>
+#include <stdexcept>
 
 namespace superion::eval {
 
@@ -40,7 +42,7 @@ cv::Rect2d perturb(const cv::Rect2d& box, const SrePerturbation& p) {
 }
 
 std::vector<std::string> degrade_names() {
-  return {"noise", "blur", "dark", "jpeg", "half", "gray", "occlude", "reverse", "fast"};
+  return {"noise", "blur", "dark", "jpeg", "half", "gray", "occlude", "reverse", "fast", "edge"};
 }
 
 bool reorders_frames(std::string_view kind) { return kind == "reverse" || kind == "fast"; }
@@ -79,6 +81,40 @@ cv::Rect2d resized_box(const cv::Rect2d& box, const cv::Size& from, const cv::Si
   return {box.x * sx, box.y * sy, box.width * sx, box.height * sy};
 }
 
+// `box` in the coordinates of `window`, cut to it; nullopt when nothing of it is left.
+std::optional<cv::Rect2d> in_window(const cv::Rect2d& box, const cv::Rect& window) {
+  const cv::Rect2d inside = cv::Rect2d(box.x - window.x, box.y - window.y, box.width, box.height) &
+                            cv::Rect2d(0.0, 0.0, window.width, window.height);
+  if (inside.width <= 0.0 || inside.height <= 0.0) return std::nullopt;
+  return inside;
+}
+
+// The window of "edge" over frames of `size` whose ground truth is `boxes` (see Degradation::fit).
+cv::Rect edge_window(const Truth& boxes, const cv::Size& size, const cv::Rect2d& start) {
+  const double cx0 = start.x + start.width / 2, cy0 = start.y + start.height / 2;
+  double left = cx0, right = cx0, top = cy0, bottom = cy0;  // the furthest centres
+  for (const std::optional<cv::Rect2d>& b : boxes) {
+    if (!b) continue;
+    const double cx = b->x + b->width / 2, cy = b->y + b->height / 2;
+    left = std::min(left, cx);
+    right = std::max(right, cx);
+    top = std::min(top, cy);
+    bottom = std::max(bottom, cy);
+  }
+  // Travel towards each side, in sizes of the start box; ties go to the first of left, right, top, bottom.
+  const double travel[4] = {(cx0 - left) / start.width, (right - cx0) / start.width, (cy0 - top) / start.height,
+                            (bottom - cy0) / start.height};
+  const int side = int(std::max_element(travel, travel + 4) - travel);
+  int x0 = 0, y0 = 0, x1 = size.width, y1 = size.height;
+  if (side == 0) x0 = int(std::floor(std::min(left, start.x)));
+  if (side == 1) x1 = int(std::ceil(std::max(right, start.x + start.width)));
+  if (side == 2) y0 = int(std::floor(std::min(top, start.y)));
+  if (side == 3) y1 = int(std::ceil(std::max(bottom, start.y + start.height)));
+  x0 = std::clamp(x0, 0, size.width - 1);
+  y0 = std::clamp(y0, 0, size.height - 1);
+  return cv::Rect(cv::Point(x0, y0), cv::Point(std::clamp(x1, x0 + 1, size.width), std::clamp(y1, y0 + 1, size.height)));
+}
+
 cv::Mat occluded(const cv::Mat& frame, const cv::Rect2d& box) {
   const cv::Rect2d grown = perturb(box, {0.0, 0.0, 1.2});  // 20 % larger about its centre
   const cv::Rect cover = cv::Rect(grown) & cv::Rect(0, 0, frame.cols, frame.rows);
@@ -107,6 +143,7 @@ cv::Mat Degradation::apply(const cv::Mat& frame, std::size_t index, const std::o
                            std::size_t since_start) const {
   cv::Mat out = frame;
   std::optional<cv::Rect2d> box = truth;  // in the coordinates of `out`
+  std::size_t edges = 0;
   for (const std::string& kind : kinds_) {
     if (reorders_frames(kind)) continue;  // the order, not the pixels (order())
     cv::Mat next;
@@ -136,6 +173,10 @@ cv::Mat Degradation::apply(const cv::Mat& frame, std::size_t index, const std::o
     } else if (kind == "occlude") {
       const std::size_t phase = since_start % 40;
       next = box && phase >= 20 && phase < 28 ? occluded(out, *box) : out;
+    } else if (kind == "edge") {
+      const cv::Rect& w = window(edges++);
+      if (box) box = in_window(*box, w);
+      next = out(w & cv::Rect(0, 0, out.cols, out.rows)).clone();
     } else if (kind == "gray") {
       // The grey level in every channel: what a grey sequence decodes to as colour (most of OTB's).
       if (out.channels() >= 3) {
@@ -153,10 +194,45 @@ cv::Mat Degradation::apply(const cv::Mat& frame, std::size_t index, const std::o
 
 cv::Size Degradation::size(const cv::Size& original) const {
   cv::Size s = original;
+  std::size_t edges = 0;
   for (const std::string& kind : kinds_) {
     if (kind == "half") s = half_size(s);
+    if (kind == "edge") s = window(edges++).size();
   }
   return s;
+}
+
+const cv::Rect& Degradation::window(std::size_t edge) const {
+  if (edge >= windows_.size()) throw std::logic_error("degradation " + spec() + ": fit() it to the sequence first");
+  return windows_[edge];
+}
+
+Status Degradation::fit(const Truth& truth, const cv::Size& original, std::size_t start) {
+  windows_.clear();
+  if (std::find(kinds_.begin(), kinds_.end(), "edge") == kinds_.end()) return Status::ok();
+  while (start < truth.size() && !truth[start]) ++start;
+  if (start >= truth.size()) return Status::error("edge: no ground-truth box to fit the window to");
+  // Walk the chain with the truth in each step's coordinates.
+  Truth boxes = truth;
+  cv::Size s = original;
+  for (const std::string& kind : kinds_) {
+    if (kind == "half") {
+      const cv::Size h = half_size(s);
+      for (std::optional<cv::Rect2d>& b : boxes) {
+        if (b) b = resized_box(*b, s, h);
+      }
+      s = h;
+    } else if (kind == "edge") {
+      if (!boxes[start]) return Status::error("edge: the first box leaves no part in the window");
+      const cv::Rect w = edge_window(boxes, s, *boxes[start]);
+      for (std::optional<cv::Rect2d>& b : boxes) {
+        if (b) b = in_window(*b, w);
+      }
+      windows_.push_back(w);
+      s = w.size();
+    }
+  }
+  return Status::ok();
 }
 
 std::vector<std::size_t> Degradation::order(std::size_t count) const {
@@ -176,13 +252,20 @@ std::vector<std::size_t> Degradation::order(std::size_t count) const {
 
 std::optional<cv::Rect2d> Degradation::box(const std::optional<cv::Rect2d>& box, const cv::Size& original) const {
   if (!box) return std::nullopt;
-  cv::Rect2d b = *box;
+  std::optional<cv::Rect2d> b = box;
   cv::Size s = original;
+  std::size_t edges = 0;
   for (const std::string& kind : kinds_) {
-    if (kind != "half") continue;
-    const cv::Size h = half_size(s);
-    b = resized_box(b, s, h);
-    s = h;
+    if (kind == "half") {
+      const cv::Size h = half_size(s);
+      b = resized_box(*b, s, h);
+      s = h;
+    } else if (kind == "edge") {
+      const cv::Rect& w = window(edges++);
+      b = in_window(*b, w);
+      if (!b) return std::nullopt;  // wholly out of view: absent, as OTB marks it
+      s = w.size();
+    }
   }
   return b;
 }

@@ -10,6 +10,8 @@
 //        order of the frames instead of their pixels: reverse and fast. They stand in for
 //        sequences not seen: played backwards, the tracker starts on another view of the target
 //        and meets each change the other way round; fast doubles every motion between frames.
+//        "edge" cuts every frame to a window fitted to the sequence (fit()), so that the target
+//        reaches the view's edge and half of it leaves the view (OTB's out-of-view).
 #include <opencv2/core.hpp>
 
 #include <cstddef>
@@ -47,6 +49,14 @@ class Degradation {
   static Result<Degradation> parse(std::string_view spec);
 
   [[nodiscard]] bool empty() const { return kinds_.empty(); }
+  // Fits what depends on the whole sequence, before any other call when the chain has "edge":
+  // each "edge" window, from `truth` (in the coordinates of the original frames, of size
+  // `original`) and `start`, the frame the copy is first played from. Of the four sides, the one
+  // the target travels furthest towards from its box at `start` (in box sizes) is cut through the
+  // centre of the box that gets furthest, or along the start box when that is nearer: the target
+  // reaches the edge and up to half of it leaves the view, but the first box stays whole. An error
+  // when no box is at or after `start`.
+  Status fit(const Truth& truth, const cv::Size& original, std::size_t start);
   [[nodiscard]] std::string spec() const;  // "noise,half"; "" when empty
   // The degraded copy of frame `index` of the copy (the noise is seeded by the index, so every run
   // over a sequence sees the same noise). For "occlude": `truth` is the frame's ground truth in
@@ -64,6 +74,8 @@ class Degradation {
 
  private:
   std::vector<std::string> kinds_;
+  std::vector<cv::Rect> windows_;  // of each "edge", in chain order (fit())
+  [[nodiscard]] const cv::Rect& window(std::size_t edge) const;
 };
 
 // noise (gaussian, sigma 10 grey levels), blur (gaussian 5x5), dark (x0.5 brightness), jpeg
@@ -72,7 +84,8 @@ class Degradation {
 // from the tracker's first frame, have the ground-truth box, grown by 20 %, covered by a seeded grey
 // texture: a full occlusion of 8 frames, scored as usual; every run starts on a clear view);
 // reverse (the last frame first, so the tracker starts from the last box) and fast (every second
-// frame, from the first), which leave the pixels alone.
+// frame, from the first), which leave the pixels alone; edge (every frame cut to the window fit()
+// chose, the ground truth shifted into it and cut to it).
 std::vector<std::string> degrade_names();
 // Whether `kind` reorders the frames (reverse, fast) rather than changing each one.
 bool reorders_frames(std::string_view kind);

@@ -285,20 +285,28 @@ Sequence load_sequence(const TrackArgs& args) {
   if (!degrade) fail("--degrade: " + degrade.error());
   seq.degrade = std::move(degrade).value();
   seq.original_truth = seq.truth;
-  if (!seq.degrade.empty()) {
-    // The ground truth in the degraded frames' coordinates (OTB frames all have one size).
-    const cv::Mat first_image = cv::imread(seq.images.front().string(), cv::IMREAD_UNCHANGED);
-    if (first_image.empty()) fail("cannot decode " + seq.images.front().string());
-    for (std::optional<cv::Rect2d>& box : seq.truth) box = seq.degrade.box(box, first_image.size());
-  }
   std::size_t available = std::min(seq.images.size(), seq.truth.size());
   if (seq.images.size() != seq.truth.size()) {
     std::cerr << "superion-eval: " << seq.images.size() << " images and " << seq.truth.size()
               << " ground-truth rows; using the first " << available << "\n";
   }
   if (!seq.degrade.empty()) {
-    // reverse, fast: the copy's frames, and their truth, in the order it plays them.
+    // The ground truth in the degraded frames' coordinates (OTB frames all have one size), after
+    // fitting the chain to the sequence from the frame it is first played from (edge).
     const std::vector<std::size_t> order = seq.degrade.order(available);
+    const cv::Mat first_image = cv::imread(seq.images.front().string(), cv::IMREAD_UNCHANGED);
+    if (first_image.empty()) fail("cannot decode " + seq.images.front().string());
+    std::size_t played_first = order.empty() ? 0 : order.front();
+    for (const std::size_t i : order) {
+      if (seq.truth[i]) {
+        played_first = i;
+        break;
+      }
+    }
+    const Truth used(seq.truth.begin(), seq.truth.begin() + std::ptrdiff_t(available));
+    if (superion::Status s = seq.degrade.fit(used, first_image.size(), played_first); !s) fail("--degrade: " + s.message());
+    for (std::optional<cv::Rect2d>& box : seq.truth) box = seq.degrade.box(box, first_image.size());
+    // reverse, fast: the copy's frames, and their truth, in the order it plays them.
     std::vector<fs::path> played_images;
     Truth played_truth, played_original;
     for (const std::size_t i : order) {
@@ -862,7 +870,8 @@ void add_vision_commands(CLI::App& app) {
                   "also OTB spatial robustness: first box shifted -/+10 % in x and y, scaled 0.9 / 1.1 (8 runs, mean AUC)");
   track->add_option("--degrade", track_args->degrade,
                     "track a degraded copy made in memory: noise, blur, dark, jpeg, half, gray, occlude (8 of every 40 "
-                    "frames), reverse (played backwards), fast (every second frame); comma-separate to chain");
+                    "frames), reverse (played backwards), fast (every second frame), edge (cut so the target half leaves the "
+                    "view); comma-separate to chain");
   track->add_option("--baseline", track_args->baseline, "tracker the others are compared with (several trackers)");
   track->add_option("--boxes", track_args->boxes_dir,
                     "write each tracker's boxes of the plain run to DIR/<tracker>.txt (OTB format, 1-based x,y,w,h)");
