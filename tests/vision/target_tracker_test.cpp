@@ -438,6 +438,63 @@ TEST(Dat, TheTrackersPsrIsASecondLossCue) {
   EXPECT_TRUE(std::isnan(nan_psr.tracker_psr));
 }
 
+TEST(Dat, ATargetHalfOutOfViewIsKeptAndOneThatLeftTheViewIsLost) {
+  // The target slides out to the left, 8 px a frame; the truth is the part of it in view.
+  const Scene scene;
+  const auto visible = [](cv::Point at) { return Scene::box(at) & cv::Rect2d(0, 0, 480, 360); };
+  TargetTracker dat(config_with("bacf"));  // a tracker with a PSR and a confidence
+  ASSERT_TRUE(dat.start(scene.frame({100, 80}), Scene::box({100, 80})).is_ok());
+  int at_border = 0;
+  for (int k = 1; k <= 40; ++k) {
+    const cv::Point at{100 - 8 * k, 80};
+    const TrackFrame r = dat.process(scene.frame(at));
+    const double in_view = visible(at).area() / Scene::box(at).area();
+    if (in_view >= 0.5) {
+      // Its box at the border, vouched for by the tracker's peak: still tracked, not searched for.
+      ASSERT_EQ(r.mode, TrackMode::track) << "frame " << k << ": " << r.note;
+      EXPECT_GT(iou(r.box, visible(at)), 0.9) << "frame " << k;
+      if (r.box.x <= 0.0) ++at_border;
+    } else if (in_view == 0.0) {
+      EXPECT_EQ(r.mode, TrackMode::lost) << "frame " << k << " (out of view): " << r.note;  // no false track
+    }
+  }
+  EXPECT_GE(at_border, 5);
+  // A textureless target, which the detector cannot find again: the tracker's cues are used at
+  // the border all the same, and only there.
+  const cv::Mat background = testing::textured_image({480, 360}, 51);
+  cv::Mat plain(60, 60, CV_8UC3, cv::Scalar(30, 30, 30));
+  plain(cv::Rect(15, 15, 30, 30)).setTo(cv::Scalar(220, 220, 220));
+  TargetTracker flat(config_with("bacf"));
+  ASSERT_TRUE(flat.start(testing::paste(background, plain, {60, 150}), {60, 150, 60, 60}).is_ok());
+  ASSERT_FALSE(flat.model_quality().textured);
+  for (int k = 1; k <= 26; ++k) {
+    const cv::Point at{60 - 5 * k, 150};
+    const TrackFrame f = flat.process(testing::paste(background, plain, at));
+    const cv::Rect2d in_view = cv::Rect2d(at.x, at.y, 60, 60) & cv::Rect2d(0, 0, 480, 360);
+    if (in_view.width >= 30) {
+      ASSERT_EQ(f.mode, TrackMode::track) << "frame " << k << ": " << f.note;
+      EXPECT_GT(iou(f.box, in_view), 0.8) << "frame " << k;
+    } else if (in_view.width <= 0) {
+      EXPECT_EQ(f.mode, TrackMode::lost) << "frame " << k << " (out of view): " << f.note;
+    }
+  }
+  // A tracker without a PSR gives nothing to trust a box at the border with: lost there, as before.
+  TargetTracker no_psr(config_with("opencv-csrt"));
+  ASSERT_TRUE(no_psr.start(scene.frame({100, 80}), Scene::box({100, 80})).is_ok());
+  TrackFrame r;
+  for (int k = 1; k <= 16 && r.note.find("border") == std::string::npos; ++k) r = no_psr.process(scene.frame({100 - 8 * k, 80}));
+  EXPECT_NE(r.note.find("the box reaches the image border (and the tracker gives no PSR"), std::string::npos) << r.note;
+  // And lose_at_border = false never looks at the border.
+  TargetTrackerConfig keep = config_with("opencv-csrt");
+  keep.lose_at_border = false;
+  TargetTracker kept(keep);
+  ASSERT_TRUE(kept.start(scene.frame({100, 80}), Scene::box({100, 80})).is_ok());
+  for (int k = 1; k <= 20; ++k) {
+    const TrackFrame f = kept.process(scene.frame({100 - 8 * k, 80}));
+    EXPECT_EQ(f.note.find("border"), std::string::npos) << "frame " << k << ": " << f.note;
+  }
+}
+
 TEST(Dat, ModeNamesMatchTheWire) {
   EXPECT_EQ(to_string(TrackMode::detect), "detect");
   EXPECT_EQ(to_string(TrackMode::track), "track");

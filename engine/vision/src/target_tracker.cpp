@@ -241,16 +241,23 @@ TrackFrame TargetTracker::step(const cv::Mat& frame, TrackFrame result) {
 std::optional<std::string> TargetTracker::loss_cause(const cv::Mat& frame, const TrackerUpdate& update,
                                                      TrackFrame& result) const {
   if (!update.ok) return "the tracker reports failure";
-  if (config_.lose_at_border && touches_border(update.box, frame_size_, config_.border_margin_px)) {
-    return "the box reaches the image border";
+  // At the border the frame pins the box of a target that has left the view, and the PHOG of what
+  // is left of it stays close to the model's: the box is kept only when the tracker's own peak
+  // vouches for it (its PSR, at least psr_loss_threshold; the confidence cue below applies too).
+  const bool at_border = config_.lose_at_border && touches_border(update.box, frame_size_, config_.border_margin_px);
+  if (at_border && !(config_.psr_loss_threshold > 0.0 && std::isfinite(update.psr))) {
+    return "the box reaches the image border (and the tracker gives no PSR to trust it there)";
   }
-  // The tracker's own cues, when the detector can undo a loss; NaN never fires: !(NaN < t).
-  if (detector_.has_model()) {
+  // The tracker's own cues, when the detector can undo a loss or at the border; NaN never fires:
+  // !(NaN < t).
+  if (detector_.has_model() || at_border) {
     if (config_.psr_loss_threshold > 0.0 && update.psr < config_.psr_loss_threshold) {
-      return "tracker PSR " + std::to_string(update.psr) + " < " + std::to_string(config_.psr_loss_threshold);
+      return std::string(at_border ? "at the image border: " : "") + "tracker PSR " + std::to_string(update.psr) +
+             " < " + std::to_string(config_.psr_loss_threshold);
     }
     if (config_.confidence_drop_ratio > 0.0 && update.confidence < config_.confidence_drop_ratio * confidence_mean_) {
-      return "tracker confidence " + std::to_string(update.confidence) + " < " +
+      return std::string(at_border ? "at the image border: " : "") + "tracker confidence " +
+             std::to_string(update.confidence) + " < " +
              std::to_string(config_.confidence_drop_ratio) + " x its mean " + std::to_string(confidence_mean_);
     }
   }

@@ -48,16 +48,21 @@ struct TargetTrackerConfig {
   // 2x6 px, whose orientation histograms are noise, so a small target would be declared lost on
   // correct frames. Level 0 (the whole box) is always used. 0 = always every level. [0, 256]
   double phog_min_cell_px = 8.0;
-  // Second loss cues, the tracker's own, used only when the target can be re-detected (a textured
-  // model): on a textureless target a loss cannot be undone by the detector, and these cues also
-  // fire on hard but correct frames. A tracker without them (NaN) gives no cue; 0 = off.
+  // Second loss cues, the tracker's own, used when the target can be re-detected (a textured
+  // model) and at the image border (lose_at_border): elsewhere on a textureless target a loss
+  // cannot be undone by the detector, and these cues also fire on hard but correct frames. A
+  // tracker without them (NaN) gives no cue; 0 = off.
   // Peak-to-sidelobe ratio (TrackerUpdate::psr, our KCF's) below this is lost. [0, 1e6]
   double psr_loss_threshold = 3.0;
   // Confidence (our KCF: the correlation peak; Struck: the SVM score) below this fraction of its
   // running mean over the tracked frames is lost: a sudden drop, as when the target is covered. [0, 1)
   double confidence_drop_ratio = 0.5;
   double confidence_mean_rate = 0.1;  // learning rate of that running mean, (0, 1]
-  bool lose_at_border = true;          // a tracked box within border_margin_px of the edge is lost
+  // A tracked box within border_margin_px of the image edge is lost unless the tracker vouches for
+  // it: a PSR (psr_loss_threshold > 0) that passes, and so does the confidence cue. There the frame
+  // pins the box of a target that has left the view, while that of a target half out of view is
+  // right (docs/vision.md, "At the image border"). false: the border is not looked at.
+  bool lose_at_border = true;
   double border_margin_px = 0.0;       // [0, 100]
   int redetect_interval_frames = 150;  // forced detection every N tracked frames (drift); 0 = off, [0, 1e6]
   // While searching, the tracker keeps running; when its box passes the loss checks again and the
