@@ -2,7 +2,8 @@
 # The robustness measure of docs/vision.md: the mean success AUC of each tracker over many runs per
 # development sequence, so that a change is judged by more than one draw of a single run. For
 # otb_crossing and vot_bag, on the plain sequence and on each of the evaluator's degraded copies
-# (noise, blur, dark, jpeg, half, gray, occlude, the reordered reverse and fast, and edge), it runs
+# (noise, blur, dark, jpeg, half, gray, occlude, the reordered reverse and fast, edge, zoom and the
+# chain reverse,zoom), it runs
 # `superion-eval track --tre --sre --json` and averages 16 runs: the plain (OPE) run, TRE's 7 later
 # starts and SRE's 8 perturbed boxes. A copy on which SRE cannot start (a box scaled below the 8 px
 # DAT needs, as Crossing's at half size) is averaged over its OPE and TRE runs only, and the table
@@ -14,14 +15,15 @@
 # the repo; without it the script says so and exits 0). Environment:
 #   TRACKERS    comma-separated (default dat)
 #   CONDITIONS  space-separated copies (default
-#               "none noise blur dark jpeg half gray occlude reverse fast edge"; none: the plain one)
+#               "none noise blur dark jpeg half gray occlude reverse fast edge zoom reverse,zoom";
+#               none: the plain one; a comma chains kinds)
 #   JOBS        evaluator processes at once (default 1; AUCs do not depend on it, fps do)
 # Prints one line per sequence, copy and tracker, then each tracker's mean per sequence and over
 # both. Needs jq.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 trackers=${TRACKERS:-dat}
-conditions=${CONDITIONS:-none noise blur dark jpeg half gray occlude reverse fast edge}
+conditions=${CONDITIONS:-none noise blur dark jpeg half gray occlude reverse fast edge zoom reverse,zoom}
 jobs=${JOBS:-1}
 
 tool=robustness

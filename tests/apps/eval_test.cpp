@@ -136,7 +136,7 @@ TEST(EvalDegrade, EveryKindKeepsTheFrameUsableAndTheTruthUnchanged) {
   for (const std::string& kind : degrade_names()) {
     Result<Degradation> d = Degradation::parse(kind);
     ASSERT_TRUE(d.is_ok()) << kind;
-    if (kind == "edge") continue;  // it crops (EvalDegrade.EdgeCutsTheViewWhereTheTargetTravels)
+    if (kind == "edge" || kind == "zoom") continue;  // fitted to a sequence (EvalDegrade.EdgeCuts..., ZoomEnlarges...)
     EXPECT_EQ(d.value().spec(), kind);
     const cv::Mat out = d.value().apply(frame, 7, target, 20);  // a run's 21st frame: an occluded one
     EXPECT_EQ(out.type(), frame.type()) << kind;
@@ -222,7 +222,7 @@ TEST(EvalDegrade, EdgeCutsTheViewWhereTheTargetTravels) {
                  cv::Rect2d{100, 40, 20, 20}};
   Degradation edge = Degradation::parse("edge").value();
   EXPECT_THROW((void)edge.size(size), std::logic_error);  // not fitted: no silent full frame
-  ASSERT_TRUE(edge.fit(truth, size, 0).is_ok());
+  ASSERT_TRUE(edge.fit(truth, size).is_ok());
   EXPECT_EQ(edge.size(size), (cv::Size{160, 100}));
   const cv::Mat out = edge.apply(frame, 3);
   ASSERT_EQ(out.size(), edge.size(size));
@@ -233,28 +233,77 @@ TEST(EvalDegrade, EdgeCutsTheViewWhereTheTargetTravels) {
   EXPECT_FALSE(edge.box(cv::Rect2d{0, 40, 20, 20}, size).has_value());  // wholly out of view: absent
   // Downwards furthest, from a start near the top; with "half" first, in the halved coordinates.
   const Truth falling = {cv::Rect2d{10, 10, 20, 20}, cv::Rect2d{12, 70, 20, 20}};
-  ASSERT_TRUE(edge.fit(falling, size, 0).is_ok());
+  ASSERT_TRUE(edge.fit(falling, size).is_ok());
   EXPECT_EQ(edge.size(size), (cv::Size{200, 80}));
   Degradation half_edge = Degradation::parse("half,edge").value();
-  ASSERT_TRUE(half_edge.fit(falling, size, 0).is_ok());
+  ASSERT_TRUE(half_edge.fit(falling, size).is_ok());
   EXPECT_EQ(half_edge.size(size), (cv::Size{100, 40}));
   EXPECT_EQ(half_edge.apply(frame, 0).size(), (cv::Size{100, 40}));
   // Played backwards the start is the last box, which travels up: the top is cut, through the
   // furthest centre (y 20).
-  ASSERT_TRUE(edge.fit(falling, size, 1).is_ok());
+  ASSERT_TRUE(edge.fit(Truth{falling[1], falling[0]}, size).is_ok());
   EXPECT_EQ(edge.size(size), (cv::Size{200, 80}));
   EXPECT_EQ(*edge.box(falling[1], size), (cv::Rect2d{12, 50, 20, 20}));
   EXPECT_EQ(*edge.box(falling[0], size), (cv::Rect2d{10, 0, 20, 10}));
   // A target that hardly travels: the cut would go through the start box, so it runs along it.
   const Truth still = {cv::Rect2d{100, 40, 20, 20}, cv::Rect2d{95, 40, 20, 20}};
-  ASSERT_TRUE(edge.fit(still, size, 0).is_ok());
+  ASSERT_TRUE(edge.fit(still, size).is_ok());
   EXPECT_EQ(*edge.box(still[0], size), (cv::Rect2d{0, 40, 20, 20}));
   EXPECT_EQ(*edge.box(still[1], size), (cv::Rect2d{0, 40, 15, 20}));
-  EXPECT_FALSE(edge.fit(Truth{std::nullopt}, size, 0).is_ok());
+  EXPECT_FALSE(edge.fit(Truth{std::nullopt}, size).is_ok());
   // Chains without "edge" need no fit, and fitting them changes nothing.
   Degradation noise = Degradation::parse("noise").value();
-  EXPECT_TRUE(noise.fit(Truth{std::nullopt}, size, 0).is_ok());
+  EXPECT_TRUE(noise.fit(Truth{std::nullopt}, size).is_ok());
   EXPECT_EQ(noise.size(size), size);
+}
+
+TEST(EvalDegrade, ZoomEnlargesTheTargetSteadilyAndKeepsItInView) {
+  const cv::Size size{200, 100};
+  // Centres from x 60 to 140 (middle 100), y 50: the zoom is about (100, 50).
+  Truth truth;
+  for (int k = 0; k < 11; ++k) truth.push_back(cv::Rect2d{50.0 + 8 * k, 40, 20, 20});
+  truth[5] = std::nullopt;
+  Degradation zoom = Degradation::parse("zoom").value();
+  EXPECT_THROW((void)zoom.box(truth[0], size, 0), std::logic_error);
+  ASSERT_TRUE(zoom.fit(truth, size).is_ok());
+  EXPECT_EQ(zoom.size(size), size);
+  // The first frame is the frame itself; the last is zoomed by 1 / s_end, with every box in view.
+  EXPECT_EQ(*zoom.box(truth[0], size, 0), *truth[0]);
+  const cv::Rect2d last = *zoom.box(truth[10], size, 10);
+  const double gain = last.width / 20.0;
+  EXPECT_GT(gain, 1.2);
+  EXPECT_LE(gain, 2.0 + 1e-9);
+  EXPECT_NEAR(last.height, 20.0 * gain, 1e-9);
+  double previous = 20.0;
+  for (std::size_t k = 0; k < truth.size(); ++k) {
+    if (!truth[k]) continue;
+    const cv::Rect2d b = *zoom.box(truth[k], size, k);
+    EXPECT_GE(b.width, previous - 1e-9) << k;  // steadily larger
+    previous = b.width;
+    EXPECT_GE(b.x, -1e-6) << k;
+    EXPECT_LE(b.x + b.width, 200.0 + 1e-6) << k;
+  }
+  // At the strongest zoom the last box touches the view's edge: a stronger one would lose it.
+  EXPECT_NEAR(last.x + last.width, 200.0, 0.02 * 200.0 / 0.5);
+  // The pixels follow the truth: a bright square at the last box is found where box() says.
+  cv::Mat frame(size, CV_8UC3, cv::Scalar::all(0));
+  frame(cv::Rect(*truth[10])).setTo(cv::Scalar::all(255));
+  EXPECT_EQ(cv::norm(zoom.apply(frame, 0), frame, cv::NORM_INF), 0.0);
+  const cv::Mat out = zoom.apply(frame, 10);
+  ASSERT_EQ(out.size(), size);
+  cv::Mat grey, mask;
+  cv::cvtColor(out, grey, cv::COLOR_BGR2GRAY);
+  cv::threshold(grey, mask, 127, 255, cv::THRESH_BINARY);
+  const cv::Rect bright = cv::boundingRect(mask);
+  EXPECT_NEAR(bright.x, last.x, 1.0);
+  EXPECT_NEAR(bright.y, last.y, 1.0);
+  EXPECT_NEAR(bright.width, last.width, 1.5);
+  EXPECT_NEAR(bright.height, last.height, 1.5);
+  // A target that crosses the whole frame leaves no room to zoom: s_end = 1, the frames unchanged.
+  const Truth across = {cv::Rect2d{0, 40, 20, 20}, cv::Rect2d{180, 40, 20, 20}};
+  ASSERT_TRUE(zoom.fit(across, size).is_ok());
+  EXPECT_EQ(*zoom.box(across[1], size, 1), *across[1]);
+  EXPECT_FALSE(zoom.fit(Truth{std::nullopt}, size).is_ok());
 }
 
 TEST(EvalDegrade, ReverseAndFastReorderTheFramesInTheOrderOfTheChain) {
@@ -487,6 +536,13 @@ TEST_F(EvalTrack, BoxesAreWrittenInOtbLayoutOnePerFrame) {
     EXPECT_NEAR(rows[0][3], 22.0, 1e-6);
     EXPECT_GT(rows[39][0], rows[0][0] + 30.0) << tracker;
   }
+  // Beside them, the truth they were scored against, in the same layout; NaN where it has none.
+  std::ifstream truth(boxes / "groundtruth_rect.txt");
+  std::vector<std::string> rows;
+  for (std::string line; std::getline(truth, line);) rows.push_back(line);
+  ASSERT_EQ(rows.size(), 40u);
+  EXPECT_EQ(rows[0], "31.00,41.00,28.00,22.00");
+  EXPECT_EQ(rows[25], "NaN,NaN,NaN,NaN");
   // A folder that cannot be made is an error with a message, not a silent skip.
   std::ofstream(work_ / "file") << "x";
   const Output bad = run_eval("track --sequence " + seq.string() + " --tracker kcf --boxes " + (work_ / "file" / "sub").string(), work_);
@@ -542,7 +598,7 @@ TEST_F(EvalTrack, TreAndSreRunCountsAndTreFirstRunIsThePlainRun) {
 
 TEST_F(EvalTrack, DegradedCopiesAreTrackedAndReported) {
   const fs::path seq = make_sequence(work_, "synthetic");
-  for (const std::string kind : {"noise", "blur", "dark", "jpeg", "half", "occlude"}) {
+  for (const std::string kind : {"noise", "blur", "dark", "jpeg", "half", "occlude", "zoom"}) {
     const json::Value v =
         parse_output(run_eval("track --sequence " + seq.string() + " --tracker kcf --json --degrade " + kind, work_));
     ASSERT_NE(v.find("degrade"), nullptr) << kind;
@@ -596,6 +652,11 @@ TEST_F(EvalTrack, DegradedCopiesAreTrackedAndReported) {
       EXPECT_LE(x - 1 + w, 103.0 + 1e-6) << tracker << ": " << last;  // inside the 103 px wide view
       EXPECT_GT(x - 1 + w, 100.0) << tracker << ": " << last;         // and at its edge
     }
+    // The truth written beside the boxes is the copy's: the last box cut to its part in view.
+    std::ifstream in(boxes / "groundtruth_rect.txt");
+    std::string row, last;
+    while (std::getline(in, row)) last = row;
+    EXPECT_EQ(last, "90.00,60.00,14.00,22.00");
   }
   const Output text = run_eval("track --sequence " + seq.string() + " --tracker kcf --degrade half,noise", work_);
   EXPECT_EQ(text.exit_code, 0) << text.err;

@@ -42,7 +42,7 @@ cv::Rect2d perturb(const cv::Rect2d& box, const SrePerturbation& p) {
 }
 
 std::vector<std::string> degrade_names() {
-  return {"noise", "blur", "dark", "jpeg", "half", "gray", "occlude", "reverse", "fast", "edge"};
+  return {"noise", "blur", "dark", "jpeg", "half", "gray", "occlude", "reverse", "fast", "edge", "zoom"};
 }
 
 bool reorders_frames(std::string_view kind) { return kind == "reverse" || kind == "fast"; }
@@ -115,6 +115,29 @@ cv::Rect edge_window(const Truth& boxes, const cv::Size& size, const cv::Rect2d&
   return cv::Rect(cv::Point(x0, y0), cv::Point(std::clamp(x1, x0 + 1, size.width), std::clamp(y1, y0 + 1, size.height)));
 }
 
+// The crop of a zoom on played frame `index` of `frames` over a frame of `size`: its top-left
+// corner and its size as a fraction of the frame's (Degradation::fit).
+struct Crop {
+  cv::Point2d origin;
+  double scale = 1.0;
+};
+
+Crop zoom_crop(const cv::Point2d& about, double end, std::size_t frames, std::size_t index, const cv::Size& size) {
+  const double t = frames > 1 ? double(std::min(index, frames - 1)) / double(frames - 1) : 0.0;
+  const double s = 1.0 - (1.0 - end) * t;
+  const double w = size.width * s, h = size.height * s;
+  return {{std::clamp(about.x - w / 2, 0.0, size.width - w), std::clamp(about.y - h / 2, 0.0, size.height - h)}, s};
+}
+
+cv::Rect2d zoomed(const cv::Rect2d& b, const Crop& c) {
+  return {(b.x - c.origin.x) / c.scale, (b.y - c.origin.y) / c.scale, b.width / c.scale, b.height / c.scale};
+}
+
+bool inside(const cv::Rect2d& b, const cv::Size& size) {
+  constexpr double kSlack = 1e-6;
+  return b.x >= -kSlack && b.y >= -kSlack && b.x + b.width <= size.width + kSlack && b.y + b.height <= size.height + kSlack;
+}
+
 cv::Mat occluded(const cv::Mat& frame, const cv::Rect2d& box) {
   const cv::Rect2d grown = perturb(box, {0.0, 0.0, 1.2});  // 20 % larger about its centre
   const cv::Rect cover = cv::Rect(grown) & cv::Rect(0, 0, frame.cols, frame.rows);
@@ -143,7 +166,7 @@ cv::Mat Degradation::apply(const cv::Mat& frame, std::size_t index, const std::o
                            std::size_t since_start) const {
   cv::Mat out = frame;
   std::optional<cv::Rect2d> box = truth;  // in the coordinates of `out`
-  std::size_t edges = 0;
+  std::size_t edges = 0, zooms = 0;
   for (const std::string& kind : kinds_) {
     if (reorders_frames(kind)) continue;  // the order, not the pixels (order())
     cv::Mat next;
@@ -177,6 +200,15 @@ cv::Mat Degradation::apply(const cv::Mat& frame, std::size_t index, const std::o
       const cv::Rect& w = window(edges++);
       if (box) box = in_window(*box, w);
       next = out(w & cv::Rect(0, 0, out.cols, out.rows)).clone();
+    } else if (kind == "zoom") {
+      const Zoom& z = zoom(zooms++);
+      const Crop c = zoom_crop(z.about, z.end, z.frames, index, out.size());
+      if (box) box = zoomed(*box, c);
+      // Destination pixel u samples the source at s u + origin + (s - 1) / 2 (pixel centres).
+      const double s = c.scale;
+      const cv::Matx23d to_frame(1.0 / s, 0.0, -(c.origin.x + 0.5 * (s - 1.0)) / s, 0.0, 1.0 / s,
+                                 -(c.origin.y + 0.5 * (s - 1.0)) / s);
+      cv::warpAffine(out, next, to_frame, out.size(), cv::INTER_LINEAR, cv::BORDER_REPLICATE);
     } else if (kind == "gray") {
       // The grey level in every channel: what a grey sequence decodes to as colour (most of OTB's).
       if (out.channels() >= 3) {
@@ -207,13 +239,21 @@ const cv::Rect& Degradation::window(std::size_t edge) const {
   return windows_[edge];
 }
 
-Status Degradation::fit(const Truth& truth, const cv::Size& original, std::size_t start) {
+const Degradation::Zoom& Degradation::zoom(std::size_t k) const {
+  if (k >= zooms_.size()) throw std::logic_error("degradation " + spec() + ": fit() it to the sequence first");
+  return zooms_[k];
+}
+
+Status Degradation::fit(const Truth& played, const cv::Size& original) {
   windows_.clear();
-  if (std::find(kinds_.begin(), kinds_.end(), "edge") == kinds_.end()) return Status::ok();
-  while (start < truth.size() && !truth[start]) ++start;
-  if (start >= truth.size()) return Status::error("edge: no ground-truth box to fit the window to");
+  zooms_.clear();
+  const bool needs_fit = std::any_of(kinds_.begin(), kinds_.end(), [](const std::string& k) { return k == "edge" || k == "zoom"; });
+  if (!needs_fit) return Status::ok();
+  std::size_t start = 0;
+  while (start < played.size() && !played[start]) ++start;
+  if (start >= played.size()) return Status::error("edge, zoom: no ground-truth box to fit to");
   // Walk the chain with the truth in each step's coordinates.
-  Truth boxes = truth;
+  Truth boxes = played;
   cv::Size s = original;
   for (const std::string& kind : kinds_) {
     if (kind == "half") {
@@ -230,6 +270,30 @@ Status Degradation::fit(const Truth& truth, const cv::Size& original, std::size_
       }
       windows_.push_back(w);
       s = w.size();
+    } else if (kind == "zoom") {
+      double left = s.width, right = 0.0, top = s.height, bottom = 0.0;
+      for (const std::optional<cv::Rect2d>& b : boxes) {
+        if (!b) continue;
+        left = std::min(left, b->x + b->width / 2);
+        right = std::max(right, b->x + b->width / 2);
+        top = std::min(top, b->y + b->height / 2);
+        bottom = std::max(bottom, b->y + b->height / 2);
+      }
+      Zoom z{{0.5 * (left + right), 0.5 * (top + bottom)}, 1.0, boxes.size()};
+      for (int percent = 50; percent < 100; ++percent) {  // the strongest zoom that keeps every box in view
+        bool all_inside = true;
+        for (std::size_t k = 0; k < boxes.size() && all_inside; ++k) {
+          if (boxes[k]) all_inside = inside(zoomed(*boxes[k], zoom_crop(z.about, percent / 100.0, z.frames, k, s)), s);
+        }
+        if (all_inside) {
+          z.end = percent / 100.0;
+          break;
+        }
+      }
+      for (std::size_t k = 0; k < boxes.size(); ++k) {
+        if (boxes[k]) boxes[k] = zoomed(*boxes[k], zoom_crop(z.about, z.end, z.frames, k, s));
+      }
+      zooms_.push_back(z);
     }
   }
   return Status::ok();
@@ -250,11 +314,12 @@ std::vector<std::size_t> Degradation::order(std::size_t count) const {
   return frames;
 }
 
-std::optional<cv::Rect2d> Degradation::box(const std::optional<cv::Rect2d>& box, const cv::Size& original) const {
+std::optional<cv::Rect2d> Degradation::box(const std::optional<cv::Rect2d>& box, const cv::Size& original,
+                                            std::size_t index) const {
   if (!box) return std::nullopt;
   std::optional<cv::Rect2d> b = box;
   cv::Size s = original;
-  std::size_t edges = 0;
+  std::size_t edges = 0, zooms = 0;
   for (const std::string& kind : kinds_) {
     if (kind == "half") {
       const cv::Size h = half_size(s);
@@ -265,6 +330,10 @@ std::optional<cv::Rect2d> Degradation::box(const std::optional<cv::Rect2d>& box,
       b = in_window(*b, w);
       if (!b) return std::nullopt;  // wholly out of view: absent, as OTB marks it
       s = w.size();
+    } else if (kind == "zoom") {
+      const Zoom& z = zoom(zooms++);
+      b = in_window(zoomed(*b, zoom_crop(z.about, z.end, z.frames, index, s)), cv::Rect({0, 0}, s));
+      if (!b) return std::nullopt;
     }
   }
   return b;

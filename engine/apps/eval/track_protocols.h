@@ -11,7 +11,9 @@
 //        sequences not seen: played backwards, the tracker starts on another view of the target
 //        and meets each change the other way round; fast doubles every motion between frames.
 //        "edge" cuts every frame to a window fitted to the sequence (fit()), so that the target
-//        reaches the view's edge and half of it leaves the view (OTB's out-of-view).
+//        reaches the view's edge and half of it leaves the view (OTB's out-of-view); "zoom" zooms
+//        in steadily over the sequence, so that the target grows up to twice its size (OTB's scale
+//        variation).
 #include <opencv2/core.hpp>
 
 #include <cstddef>
@@ -49,14 +51,19 @@ class Degradation {
   static Result<Degradation> parse(std::string_view spec);
 
   [[nodiscard]] bool empty() const { return kinds_.empty(); }
-  // Fits what depends on the whole sequence, before any other call when the chain has "edge":
-  // each "edge" window, from `truth` (in the coordinates of the original frames, of size
-  // `original`) and `start`, the frame the copy is first played from. Of the four sides, the one
-  // the target travels furthest towards from its box at `start` (in box sizes) is cut through the
-  // centre of the box that gets furthest, or along the start box when that is nearer: the target
-  // reaches the edge and up to half of it leaves the view, but the first box stays whole. An error
-  // when no box is at or after `start`.
-  Status fit(const Truth& truth, const cv::Size& original, std::size_t start);
+  // Fits what depends on the whole sequence, before any other call when the chain has "edge" or
+  // "zoom". `played` is the ground truth in the order the copy plays its frames (order()), in the
+  // coordinates of the original frames, of size `original`; its first box is where the copy starts.
+  // - edge: of the four sides, the one the target travels furthest towards from its start box (in
+  //   box sizes) is cut through the centre of the box that gets furthest, or along the start box
+  //   when that is nearer: the target reaches the edge and up to half of it leaves the view, but
+  //   the first box stays whole.
+  // - zoom: played frame k of n is a crop of s_k = 1 - (1 - s_end) k / (n - 1) times the frame's
+  //   size, about the middle of the range of the truth's centres (moved inside the frame), scaled
+  //   back to the frame's size: the target grows steadily, by 1 / s_end at the last frame. s_end is
+  //   the smallest of 0.5, 0.51, ..., 1 that keeps every box wholly in its crop.
+  // An error when `played` has no box.
+  Status fit(const Truth& played, const cv::Size& original);
   [[nodiscard]] std::string spec() const;  // "noise,half"; "" when empty
   // The degraded copy of frame `index` of the copy (the noise is seeded by the index, so every run
   // over a sequence sees the same noise). For "occlude": `truth` is the frame's ground truth in
@@ -65,8 +72,10 @@ class Degradation {
   [[nodiscard]] cv::Mat apply(const cv::Mat& frame, std::size_t index,
                               const std::optional<cv::Rect2d>& truth = std::nullopt,
                               std::size_t since_start = 0) const;
-  // The ground truth of a frame of `original` size in the degraded frame's coordinates.
-  [[nodiscard]] std::optional<cv::Rect2d> box(const std::optional<cv::Rect2d>& box, const cv::Size& original) const;
+  // The ground truth of played frame `index`, of `original` size, in the degraded frame's
+  // coordinates (nullopt when nothing of it is in view).
+  [[nodiscard]] std::optional<cv::Rect2d> box(const std::optional<cv::Rect2d>& box, const cv::Size& original,
+                                              std::size_t index = 0) const;
   [[nodiscard]] cv::Size size(const cv::Size& original) const;
   // The frames of a sequence of `count` in the order the copy plays them (indices into the
   // original): 0, 1, ..., count-1 unless the chain has "reverse" or "fast", applied left to right.
@@ -74,8 +83,15 @@ class Degradation {
 
  private:
   std::vector<std::string> kinds_;
+  struct Zoom {
+    cv::Point2d about;   // the fixed point, in the coordinates the zoom sees
+    double end = 1.0;    // s_end
+    std::size_t frames = 1;
+  };
   std::vector<cv::Rect> windows_;  // of each "edge", in chain order (fit())
+  std::vector<Zoom> zooms_;        // of each "zoom", in chain order (fit())
   [[nodiscard]] const cv::Rect& window(std::size_t edge) const;
+  [[nodiscard]] const Zoom& zoom(std::size_t k) const;
 };
 
 // noise (gaussian, sigma 10 grey levels), blur (gaussian 5x5), dark (x0.5 brightness), jpeg
@@ -85,7 +101,8 @@ class Degradation {
 // texture: a full occlusion of 8 frames, scored as usual; every run starts on a clear view);
 // reverse (the last frame first, so the tracker starts from the last box) and fast (every second
 // frame, from the first), which leave the pixels alone; edge (every frame cut to the window fit()
-// chose, the ground truth shifted into it and cut to it).
+// chose, the ground truth shifted into it and cut to it); zoom (a steady zoom into the frame, up to
+// 2x at the last frame, the target kept in view; the ground truth scaled with it).
 std::vector<std::string> degrade_names();
 // Whether `kind` reorders the frames (reverse, fast) rather than changing each one.
 bool reorders_frames(std::string_view kind);

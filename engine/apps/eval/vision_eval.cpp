@@ -291,31 +291,24 @@ Sequence load_sequence(const TrackArgs& args) {
               << " ground-truth rows; using the first " << available << "\n";
   }
   if (!seq.degrade.empty()) {
-    // The ground truth in the degraded frames' coordinates (OTB frames all have one size), after
-    // fitting the chain to the sequence from the frame it is first played from (edge).
+    // reverse, fast: the copy's frames, and their truth, in the order it plays them; then the chain
+    // fitted to that truth (edge, zoom) and the truth in the degraded frames' coordinates (OTB
+    // frames all have one size).
     const std::vector<std::size_t> order = seq.degrade.order(available);
-    const cv::Mat first_image = cv::imread(seq.images.front().string(), cv::IMREAD_UNCHANGED);
-    if (first_image.empty()) fail("cannot decode " + seq.images.front().string());
-    std::size_t played_first = order.empty() ? 0 : order.front();
-    for (const std::size_t i : order) {
-      if (seq.truth[i]) {
-        played_first = i;
-        break;
-      }
-    }
-    const Truth used(seq.truth.begin(), seq.truth.begin() + std::ptrdiff_t(available));
-    if (superion::Status s = seq.degrade.fit(used, first_image.size(), played_first); !s) fail("--degrade: " + s.message());
-    for (std::optional<cv::Rect2d>& box : seq.truth) box = seq.degrade.box(box, first_image.size());
-    // reverse, fast: the copy's frames, and their truth, in the order it plays them.
     std::vector<fs::path> played_images;
-    Truth played_truth, played_original;
+    Truth played_original;
     for (const std::size_t i : order) {
       played_images.push_back(seq.images[i]);
-      played_truth.push_back(seq.truth[i]);
       played_original.push_back(seq.original_truth[i]);
     }
+    const cv::Mat first_image = cv::imread(seq.images.front().string(), cv::IMREAD_UNCHANGED);
+    if (first_image.empty()) fail("cannot decode " + seq.images.front().string());
+    if (superion::Status s = seq.degrade.fit(played_original, first_image.size()); !s) fail("--degrade: " + s.message());
+    seq.truth.clear();
+    for (std::size_t k = 0; k < played_original.size(); ++k) {
+      seq.truth.push_back(seq.degrade.box(played_original[k], first_image.size(), k));
+    }
     seq.images = std::move(played_images);
-    seq.truth = std::move(played_truth);
     seq.original_truth = std::move(played_original);
     available = order.size();
   }
@@ -536,6 +529,19 @@ void run_track(const TrackArgs& args) {
       }
       if (!out) fail("cannot write " + path.string());
     }
+    // The truth the boxes were scored against, in the same layout and frames (a degraded copy's is
+    // its own: reordered, scaled, cut or zoomed), NaN where there is none.
+    const auto path = std::filesystem::path(args.boxes_dir) / "groundtruth_rect.txt";
+    std::ofstream out(path);
+    for (std::size_t i = seq.first; i < seq.first + seq.frames; ++i) {
+      if (const std::optional<cv::Rect2d>& b = seq.truth[i]) {
+        out << std::fixed << std::setprecision(2) << b->x + 1.0 << ',' << b->y + 1.0 << ',' << b->width << ','
+            << b->height << '\n';
+      } else {
+        out << "NaN,NaN,NaN,NaN\n";
+      }
+    }
+    if (!out) fail("cannot write " + path.string());
   }
   // The robustness runs after every plain run, so that the plain runs' timings are alike.
   for (TrackerResult& r : results) {
@@ -871,10 +877,11 @@ void add_vision_commands(CLI::App& app) {
   track->add_option("--degrade", track_args->degrade,
                     "track a degraded copy made in memory: noise, blur, dark, jpeg, half, gray, occlude (8 of every 40 "
                     "frames), reverse (played backwards), fast (every second frame), edge (cut so the target half leaves the "
-                    "view); comma-separate to chain");
+                    "view), zoom (a steady zoom in, the target up to twice its size); comma-separate to chain");
   track->add_option("--baseline", track_args->baseline, "tracker the others are compared with (several trackers)");
   track->add_option("--boxes", track_args->boxes_dir,
-                    "write each tracker's boxes of the plain run to DIR/<tracker>.txt (OTB format, 1-based x,y,w,h)");
+                    "write each tracker's boxes of the plain run to DIR/<tracker>.txt (OTB format, 1-based x,y,w,h), and "
+                    "the ground truth they were scored against to DIR/groundtruth_rect.txt");
   track->add_option("--max-frames", track_args->max_frames, "score at most N frames (0 = all)")->check(CLI::NonNegativeNumber);
   track->add_option("--threads", track_args->threads, "OpenCV threads (1 = one core)")->check(CLI::PositiveNumber);
   track->add_flag("--keep-freed-memory", track_args->keep_freed_memory,
