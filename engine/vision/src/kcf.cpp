@@ -367,6 +367,7 @@ KcfConfig bacf_config() {
   c.color_histogram.merge_factor = 0.2;
   c.color_scale.enabled = true;
   c.scale.max_model_area_px = 3072.0;
+  c.scale.model_area_fraction = 0.16;
   c.motion_prediction = 1.0;
   return c;
 }

@@ -31,7 +31,8 @@ struct ScaleFilterConfig {
   // Every scale sample is resampled to the target's aspect and an area of model_area_fraction x the
   // target's area, clamped to [model_area_px, max_model_area_px]: a large target's scale is judged on
   // more detail than DSST's fixed 512 px, a small one's is not enlarged beyond it. The defaults
-  // (max = min = 512) are DSST's fixed area; bacf_config() raises the maximum (docs/vision.md).
+  // (max = min = 512) are DSST's fixed area; bacf_config() raises the maximum to 3072 px with a
+  // fraction of 0.16 (docs/vision.md).
   double model_area_px = 512.0;      // [64, 4096]
   double max_model_area_px = 512.0;  // [model_area_px, 16384]
   double model_area_fraction = 0.25;  // (0, 1]; 0.25: half the target's resolution on each axis
@@ -132,8 +133,9 @@ struct KcfConfig {  // defaults are the paper's HOG settings (TPAMI 2015, Table 
 
 // Our KCF with the background-aware translation filter: the same features, scale filter and colour
 // model, the colour score merged with merge_factor 0.2 (the linear filter's response is on another
-// scale than the Gaussian kernel's; docs/vision.md), and the colour scale rescue on. The tracker
-// "bacf", DAT's default.
+// scale than the Gaussian kernel's; docs/vision.md), the colour scale rescue on, scale samples of
+// 0.16 x the target's area within [512, 3072] px and motion prediction. The tracker "bacf", DAT's
+// default.
 KcfConfig bacf_config();
 
 // name() is "kcf" with the kernelized filter, "bacf" with the background-aware one.
