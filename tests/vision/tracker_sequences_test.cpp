@@ -200,9 +200,8 @@ TEST(KcfOptions, ASmallTargetIsEnlargedToTheMinimumTemplate) {
 // A large target with a fine texture (150 px shrinking to 79 px; a 40 px tile of small shapes) on
 // bacf: its scale samples at a quarter of its area up to max_model_area_px (3072 in bacf_config),
 // against DSST's fixed 512 px, at which one sample pixel averages 44 of the target's and the fine
-// texture is lost. Measured: mean IoU 0.88 against 0.81; scale error over the second half 6 %
-// against 12 % (before the learning sample reused the estimate's columns, 0.87 against 0.71 and 8 %
-// against 27 %).
+// texture is lost. Measured: mean IoU 0.87 against 0.68; scale error over the second half 7 %
+// against 32 %.
 TEST(KcfOptions, ALargeTargetsScaleIsJudgedOnMoreDetail) {
   cv::Mat fine;
   cv::repeat(testing::textured_image({40, 40}, 92, 30), 8, 8, fine);
@@ -213,7 +212,7 @@ TEST(KcfOptions, ALargeTargetsScaleIsJudgedOnMoreDetail) {
   fixed.scale.max_model_area_px = fixed.scale.model_area_px;
   const KcfRun detailed = kcf_run(bacf_config(), seq), dsst = kcf_run(fixed, seq);
   EXPECT_GT(detailed.mean_iou, 0.8);
-  EXPECT_GT(detailed.mean_iou - dsst.mean_iou, 0.05) << dsst.mean_iou;
+  EXPECT_GT(detailed.mean_iou - dsst.mean_iou, 0.1) << dsst.mean_iou;
   EXPECT_LT(detailed.scale_error, 0.12);
   EXPECT_GT(dsst.scale_error, 2.0 * detailed.scale_error) << dsst.scale_error;
 }

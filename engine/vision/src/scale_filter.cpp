@@ -4,7 +4,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstring>
 #include <limits>
 
 #include "image_window.h"
@@ -139,27 +138,6 @@ void ScaleFilter::prepare_window(const cv::Mat& frame, const cv::Point2d& centre
   window_scale_ = scale;
 }
 
-const cv::Mat& ScaleFilter::shifted_spectra(const cv::Mat& frame, const cv::Point2d& centre, double scale) {
-  // The scales are powers of one step, so the sample at `scale` = last_scale_ x factors_[best] of
-  // factor a^n is the estimate's sample of factor a^(n + shift): the estimate's columns, moved by
-  // `shift`, and the |shift| columns beyond its range sampled anew (exactly so up to the
-  // resampling, which is made from a window prepared at the new scale for the new columns).
-  const int S = factors_.cols;
-  const int shift = last_best_ - (S - 1) / 2;
-  if (shift != 0) {
-    const int kept = S - std::abs(shift);
-    for (int r = 0; r < raw_.rows; ++r) {
-      float* row = raw_.ptr<float>(r);
-      std::memmove(row + std::max(0, -shift), row + std::max(0, shift), sizeof(float) * std::size_t(std::max(0, kept)));
-    }
-    prepare_window(frame, centre, scale);
-    for (int i = 0; i < S; ++i) {
-      if (i + shift < 0 || i + shift >= S) sample_column(i);
-    }
-  }
-  return raw_spectra();
-}
-
 void ScaleFilter::sample_column(int i) {
   const int S = factors_.cols;
   const double a = factors_.at<double>(i);
@@ -189,10 +167,6 @@ const cv::Mat& ScaleFilter::sample_spectra(const cv::Mat& frame, const cv::Point
   const int S = factors_.cols;
   prepare_window(frame, centre, scale);
   for (int i = 0; i < S; ++i) sample_column(i);
-  return raw_spectra();
-}
-
-const cv::Mat& ScaleFilter::raw_spectra() {
   // The Hann window over the scales and the DFT of every feature row over the scale axis, in one
   // product by dft_matrix_.
   spectra_.create(raw_.rows, dft_matrix_.cols / 2, CV_32FC2);
@@ -210,7 +184,6 @@ double ScaleFilter::estimate(const cv::Mat& frame, const cv::Point2d& centre, do
   last_sample_ = z;  // a view of spectra_: learn() runs before the next sample
   last_centre_ = centre;
   last_scale_ = scale;
-  last_best_ = -1;
   // Response y = F^-1{ sum_l conj(A^l) Z^l / (B + lambda) } (eq. 6), on the K non-negative
   // frequencies R_k (B is real: a sum of |F|^2).
   cv::Mat response_spectrum = summed_product(numerator_, z);
@@ -236,21 +209,13 @@ double ScaleFilter::estimate(const cv::Mat& frame, const cv::Point2d& centre, do
       best = m;
     }
   }
-  const double found = scale * interpolated_factors_.at<double>(best);
-  last_estimate_ = std::clamp(found, min_scale_, max_scale_);
-  // With every scale sampled, the found scale is on the sample grid: learn() at it can take most of
-  // its samples from this one's columns (unless the bounds moved it off the grid).
-  if (interpolated_factors_.cols == S && last_estimate_ == found) last_best_ = best;
-  return last_estimate_;
+  return std::clamp(scale * interpolated_factors_.at<double>(best), min_scale_, max_scale_);
 }
 
 void ScaleFilter::learn(const cv::Mat& frame, const cv::Point2d& centre, double scale) {
-  const bool estimated_here = !last_sample_.empty() && centre == last_centre_;
-  const bool same = estimated_here && scale == last_scale_;
-  const bool on_grid = estimated_here && last_best_ >= 0 && scale == last_estimate_;
+  const bool same = !last_sample_.empty() && centre == last_centre_ && scale == last_scale_;
+  const cv::Mat f = same ? last_sample_ : sample_spectra(frame, centre, scale);  // a header: shares the data
   last_sample_.release();
-  // A header: shares the data.
-  const cv::Mat f = same ? spectra_ : on_grid ? shifted_spectra(frame, centre, scale) : sample_spectra(frame, centre, scale);
   // A = F . conj(G) per feature row, B = sum_l |F^l|^2, each interpolated with eta = learning_rate
   // (eq. 5a, 5b; the first frame takes them as they are); on the K non-negative frequencies.
   const cv::Mat denominator = summed_product(f, f);

@@ -23,9 +23,8 @@ class ScaleFilter {
   // The scale (relative to init's box) that best explains the target at `centre`, given `scale`,
   // the current one; clamped to the allowed range.
   [[nodiscard]] double estimate(const cv::Mat& frame, const cv::Point2d& centre, double scale);
-  // Interpolates the model towards the sample at `centre` and `scale`. On the frame of the last
-  // estimate, at its centre: at its scale as given, its sample is reused; at the scale it returned,
-  // the columns the two samples share.
+  // Interpolates the model towards the sample at `centre` and `scale` (on the frame of the last
+  // estimate when they are the same: its sample is reused).
   void learn(const cv::Mat& frame, const cv::Point2d& centre, double scale);
   // `scale` within the range estimate() keeps to (set by init).
   [[nodiscard]] double clamp(double scale) const { return std::clamp(scale, min_scale_, max_scale_); }
@@ -36,10 +35,6 @@ class ScaleFilter {
   // non-negative frequencies.
   // The result is a view of spectra_, valid until the next call.
   const cv::Mat& sample_spectra(const cv::Mat& frame, const cv::Point2d& centre, double scale);
-  // The same at `scale` = the last estimate's, made from that estimate's columns (learn()).
-  const cv::Mat& shifted_spectra(const cv::Mat& frame, const cv::Point2d& centre, double scale);
-  // The Hann window and the DFT over the scales of raw_ (into spectra_).
-  const cv::Mat& raw_spectra();
   // The window around `centre` at `scale` that every column is resampled from (big_*).
   void prepare_window(const cv::Mat& frame, const cv::Point2d& centre, double scale);
   // The unweighted features of the sample at factors_[i] (of the prepared window) into raw_'s column i.
@@ -69,13 +64,9 @@ class ScaleFilter {
   std::vector<cv::Mat> planes_;
   // The last estimate's sample: learn() at the same centre and scale (the scale did not change)
   // reuses it instead of sampling the same window again.
-  // When the estimate's scale lies on the sample grid (every scale sampled, not clamped), learn()
-  // at it reuses the columns the two samples share.
   cv::Mat last_sample_;
   cv::Point2d last_centre_;
   double last_scale_ = 0.0;
-  double last_estimate_ = 0.0;  // what estimate() returned
-  int last_best_ = -1;          // its column of the sample grid; -1: off the grid
 };
 
 }  // namespace superion::vision::detail
