@@ -501,6 +501,21 @@ void print_robustness(const std::string& title, const std::vector<TrackerResult>
   }
 }
 
+// One x,y,w,h a frame (1-based pixels, 2 decimals), `absent` for a frame without a box.
+void write_otb_boxes(const std::filesystem::path& path, const std::vector<std::optional<cv::Rect2d>>& boxes,
+                     const char* absent) {
+  std::ofstream out(path);
+  for (const std::optional<cv::Rect2d>& b : boxes) {
+    if (b) {
+      out << std::fixed << std::setprecision(2) << b->x + 1.0 << ',' << b->y + 1.0 << ',' << b->width << ','
+          << b->height << '\n';
+    } else {
+      out << absent << '\n';
+    }
+  }
+  if (!out) fail("cannot write " + path.string());
+}
+
 void run_track(const TrackArgs& args) {
   cv::setNumThreads(args.threads);
   keep_freed_memory(args.keep_freed_memory);
@@ -517,31 +532,13 @@ void run_track(const TrackArgs& args) {
     std::filesystem::create_directories(args.boxes_dir);
     for (const TrackRun& r : runs) {
       // OTB's layout: one x,y,w,h per frame, 1-based pixels; a frame without a box is 0,0,0,0.
-      const auto path = std::filesystem::path(args.boxes_dir) / (r.tracker + ".txt");
-      std::ofstream out(path);
-      for (const auto& b : r.boxes) {
-        if (b) {
-          out << std::fixed << std::setprecision(2) << b->x + 1.0 << ',' << b->y + 1.0 << ',' << b->width << ','
-              << b->height << '\n';
-        } else {
-          out << "0,0,0,0\n";
-        }
-      }
-      if (!out) fail("cannot write " + path.string());
+      write_otb_boxes(std::filesystem::path(args.boxes_dir) / (r.tracker + ".txt"), r.boxes, "0,0,0,0");
     }
     // The truth the boxes were scored against, in the same layout and frames (a degraded copy's is
     // its own: reordered, scaled, cut or zoomed), NaN where there is none.
-    const auto path = std::filesystem::path(args.boxes_dir) / "groundtruth_rect.txt";
-    std::ofstream out(path);
-    for (std::size_t i = seq.first; i < seq.first + seq.frames; ++i) {
-      if (const std::optional<cv::Rect2d>& b = seq.truth[i]) {
-        out << std::fixed << std::setprecision(2) << b->x + 1.0 << ',' << b->y + 1.0 << ',' << b->width << ','
-            << b->height << '\n';
-      } else {
-        out << "NaN,NaN,NaN,NaN\n";
-      }
-    }
-    if (!out) fail("cannot write " + path.string());
+    const Truth scored(seq.truth.begin() + std::ptrdiff_t(seq.first),
+                       seq.truth.begin() + std::ptrdiff_t(seq.first + seq.frames));
+    write_otb_boxes(std::filesystem::path(args.boxes_dir) / "groundtruth_rect.txt", scored, "NaN,NaN,NaN,NaN");
   }
   // The robustness runs after every plain run, so that the plain runs' timings are alike.
   for (TrackerResult& r : results) {
