@@ -14,6 +14,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <utility>
 
 #include "data_dir.h"
 #include "json_value.h"
@@ -102,26 +103,33 @@ TEST(EvalProtocols, SreHasEightRunsShiftedAndScaledAboutTheCentre) {
   }
 }
 
-TEST(EvalDegrade, HalfResolutionKeepsTheGroundTruthOnTheTarget) {
+TEST(EvalDegrade, HalfAndDoubleResolutionKeepTheGroundTruthOnTheTarget) {
   cv::Mat frame(75, 101, CV_8UC3, cv::Scalar::all(0));  // odd sizes on purpose
   const cv::Rect2d target{20, 10, 40, 30};
   frame(cv::Rect(target)).setTo(cv::Scalar::all(255));
-  const Result<Degradation> half = Degradation::parse("half");
-  ASSERT_TRUE(half.is_ok());
-  const cv::Mat small = half.value().apply(frame, 0);
-  EXPECT_EQ(small.size(), half.value().size(frame.size()));
-  EXPECT_EQ(small.size(), (cv::Size{50, 37}));
-  const std::optional<cv::Rect2d> box = half.value().box(target, frame.size());
-  ASSERT_TRUE(box.has_value());
-  cv::Mat grey, mask;
-  cv::cvtColor(small, grey, cv::COLOR_BGR2GRAY);
-  cv::threshold(grey, mask, 127, 255, cv::THRESH_BINARY);
-  const cv::Rect bright = cv::boundingRect(mask);
-  EXPECT_NEAR(bright.x, box->x, 1.0);
-  EXPECT_NEAR(bright.y, box->y, 1.0);
-  EXPECT_NEAR(bright.width, box->width, 1.0);
-  EXPECT_NEAR(bright.height, box->height, 1.0);
-  EXPECT_FALSE(half.value().box(std::nullopt, frame.size()).has_value());  // absent stays absent
+  for (const auto& [kind, size] : {std::pair{"half", cv::Size{50, 37}}, std::pair{"double", cv::Size{202, 150}}}) {
+    const Result<Degradation> d = Degradation::parse(kind);
+    ASSERT_TRUE(d.is_ok());
+    const cv::Mat resized = d.value().apply(frame, 0);
+    EXPECT_EQ(resized.size(), d.value().size(frame.size())) << kind;
+    EXPECT_EQ(resized.size(), size) << kind;
+    const std::optional<cv::Rect2d> box = d.value().box(target, frame.size());
+    ASSERT_TRUE(box.has_value());
+    cv::Mat grey, mask;
+    cv::cvtColor(resized, grey, cv::COLOR_BGR2GRAY);
+    cv::threshold(grey, mask, 127, 255, cv::THRESH_BINARY);
+    const cv::Rect bright = cv::boundingRect(mask);
+    EXPECT_NEAR(bright.x, box->x, 1.0) << kind;
+    EXPECT_NEAR(bright.y, box->y, 1.0) << kind;
+    EXPECT_NEAR(bright.width, box->width, 1.0) << kind;
+    EXPECT_NEAR(bright.height, box->height, 1.0) << kind;
+    EXPECT_FALSE(d.value().box(std::nullopt, frame.size()).has_value()) << kind;  // absent stays absent
+  }
+  EXPECT_EQ(*Degradation::parse("double").value().box(target, frame.size()), (cv::Rect2d{40, 20, 80, 60}));
+  // Doubled, then halved: the original size and box.
+  const Degradation there_and_back = Degradation::parse("double,half").value();
+  EXPECT_EQ(there_and_back.apply(frame, 0).size(), frame.size());
+  EXPECT_EQ(*there_and_back.box(target, frame.size()), target);
   // Twice halved: a quarter.
   const Result<Degradation> quarter = Degradation::parse("half,noise,half");
   ASSERT_TRUE(quarter.is_ok());
@@ -146,7 +154,7 @@ TEST(EvalDegrade, EveryKindKeepsTheFrameUsableAndTheTruthUnchanged) {
       continue;
     }
     EXPECT_EQ(d.value().order(5), (std::vector<std::size_t>{0, 1, 2, 3, 4})) << kind;
-    if (kind == "half") continue;
+    if (kind == "half" || kind == "double") continue;  // EvalDegrade.HalfAndDoubleResolution...
     EXPECT_EQ(out.size(), frame.size()) << kind;
     EXPECT_EQ(*d.value().box(target, frame.size()), target) << kind;
     EXPECT_GT(cv::norm(out, frame, cv::NORM_L1), 0.0) << kind;

@@ -42,7 +42,7 @@ cv::Rect2d perturb(const cv::Rect2d& box, const SrePerturbation& p) {
 }
 
 std::vector<std::string> degrade_names() {
-  return {"noise", "blur", "dark", "jpeg", "half", "gray", "occlude", "reverse", "fast", "edge", "zoom"};
+  return {"noise", "blur", "dark", "jpeg", "half", "double", "gray", "occlude", "reverse", "fast", "edge", "zoom"};
 }
 
 bool reorders_frames(std::string_view kind) { return kind == "reverse" || kind == "fast"; }
@@ -72,7 +72,14 @@ std::string Degradation::spec() const {
 
 namespace {
 
-cv::Size half_size(const cv::Size& s) { return {std::max(1, s.width / 2), std::max(1, s.height / 2)}; }
+// The frame size after a resizing kind ("half", "double"); `s` itself for any other kind.
+cv::Size resized_size(std::string_view kind, const cv::Size& s) {
+  if (kind == "half") return {std::max(1, s.width / 2), std::max(1, s.height / 2)};
+  if (kind == "double") return {2 * s.width, 2 * s.height};
+  return s;
+}
+
+bool resizes(std::string_view kind) { return kind == "half" || kind == "double"; }
 
 // `box` in a frame of size `from` resized to `to`.
 cv::Rect2d resized_box(const cv::Rect2d& box, const cv::Size& from, const cv::Size& to) {
@@ -189,10 +196,12 @@ cv::Mat Degradation::apply(const cv::Mat& frame, std::size_t index, const std::o
       std::vector<uchar> bytes;
       cv::imencode(".jpg", eight, bytes, {cv::IMWRITE_JPEG_QUALITY, 20});
       next = cv::imdecode(bytes, eight.channels() == 1 ? cv::IMREAD_GRAYSCALE : cv::IMREAD_COLOR);
-    } else if (kind == "half") {
-      const cv::Size h = half_size(out.size());
+    } else if (resizes(kind)) {
+      // Area averaging to halve; to double, bilinear (what a camera of twice the resolution would
+      // see of the same scene, without the detail it would add).
+      const cv::Size h = resized_size(kind, out.size());
       if (box) box = resized_box(*box, out.size(), h);
-      cv::resize(out, next, h, 0.0, 0.0, cv::INTER_AREA);
+      cv::resize(out, next, h, 0.0, 0.0, kind == "half" ? cv::INTER_AREA : cv::INTER_LINEAR);
     } else if (kind == "occlude") {
       const std::size_t phase = since_start % 40;
       next = box && phase >= 20 && phase < 28 ? occluded(out, *box) : out;
@@ -228,7 +237,7 @@ cv::Size Degradation::size(const cv::Size& original) const {
   cv::Size s = original;
   std::size_t edges = 0;
   for (const std::string& kind : kinds_) {
-    if (kind == "half") s = half_size(s);
+    s = resized_size(kind, s);
     if (kind == "edge") s = window(edges++).size();
   }
   return s;
@@ -256,8 +265,8 @@ Status Degradation::fit(const Truth& played, const cv::Size& original) {
   Truth boxes = played;
   cv::Size s = original;
   for (const std::string& kind : kinds_) {
-    if (kind == "half") {
-      const cv::Size h = half_size(s);
+    if (resizes(kind)) {
+      const cv::Size h = resized_size(kind, s);
       for (std::optional<cv::Rect2d>& b : boxes) {
         if (b) b = resized_box(*b, s, h);
       }
@@ -321,8 +330,8 @@ std::optional<cv::Rect2d> Degradation::box(const std::optional<cv::Rect2d>& box,
   cv::Size s = original;
   std::size_t edges = 0, zooms = 0;
   for (const std::string& kind : kinds_) {
-    if (kind == "half") {
-      const cv::Size h = half_size(s);
+    if (resizes(kind)) {
+      const cv::Size h = resized_size(kind, s);
       b = resized_box(*b, s, h);
       s = h;
     } else if (kind == "edge") {

@@ -5,8 +5,9 @@
 //        end, initialised from the ground truth at its start frame;
 //   SRE  spatial robustness: the first box shifted by +-10 % of its width and height and scaled by
 //        0.9 or 1.1 about its centre (every combination: 8 runs);
-//   degrade  noise, blur, dark, jpeg, half, gray, occlude (see degrade_names()), applied to every
-//        frame after decoding; "half" also scales the ground truth. Two more kinds change the
+//   degrade  noise, blur, dark, jpeg, half, double, gray, occlude (see degrade_names()), applied to
+//        every frame after decoding; "half" and "double" also scale the ground truth ("double"
+//        stands in for a camera of higher resolution and a larger target). Two more kinds change the
 //        order of the frames instead of their pixels: reverse and fast. They stand in for
 //        sequences not seen: played backwards, the tracker starts on another view of the target
 //        and meets each change the other way round; fast doubles every motion between frames.
@@ -95,7 +96,8 @@ class Degradation {
 };
 
 // noise (gaussian, sigma 10 grey levels), blur (gaussian 5x5), dark (x0.5 brightness), jpeg
-// (re-encoded at quality 20), half (half resolution, ground truth scaled), gray (the grey level in
+// (re-encoded at quality 20), half (half resolution, area averaging, ground truth scaled), double
+// (twice the resolution, bilinear, ground truth scaled), gray (the grey level in
 // every channel; a grey frame is left as it is), occlude (frames 20-27 of every 40 of a run, counted
 // from the tracker's first frame, have the ground-truth box, grown by 20 %, covered by a seeded grey
 // texture: a full occlusion of 8 frames, scored as usual; every run starts on a clear view);

@@ -872,8 +872,8 @@ void add_vision_commands(CLI::App& app) {
   track->add_flag("--sre", track_args->sre,
                   "also OTB spatial robustness: first box shifted -/+10 % in x and y, scaled 0.9 / 1.1 (8 runs, mean AUC)");
   track->add_option("--degrade", track_args->degrade,
-                    "track a degraded copy made in memory: noise, blur, dark, jpeg, half, gray, occlude (8 of every 40 "
-                    "frames), reverse (played backwards), fast (every second frame), edge (cut so the target half leaves the "
+                    "track a degraded copy made in memory: noise, blur, dark, jpeg, half, double (twice the resolution), "
+                    "gray, occlude (8 of every 40 frames), reverse (played backwards), fast (every second frame), edge (cut so the target half leaves the "
                     "view), zoom (a steady zoom in, the target up to twice its size); comma-separate to chain");
   track->add_option("--baseline", track_args->baseline, "tracker the others are compared with (several trackers)");
   track->add_option("--boxes", track_args->boxes_dir,
