@@ -182,6 +182,24 @@ TEST(KcfOptions, InterpolatedScalesFollowAGrowingAndShrinkingPatch) {
   EXPECT_GT(kcf_mean_iou(config, seq), 0.7);
 }
 
+// A target that grows by half a scale step and then keeps its size (100 px, then 101: 0.5 steps of
+// DSST's 1.02): the sampled scales are a whole step apart, so without the refinement the box ends
+// about 1 % off (at 100 or 102 px) and stays there, as the model learns the view at that scale. The
+// parabola through the peak and its neighbours puts it between the steps. Measured with bacf (DAT's
+// filter; its scale samples 0.16 of the target's area), the mean |log(side / true side)| over the
+// second half: 0.0003 refined, 0.0099 without. KcfConfig's default 512 px samples (a 22 px side
+// here) do not resolve 1 %: 0.0102 and 0.0100.
+TEST(KcfOptions, TheScaleIsRefinedBelowAStep) {
+  const Sequence seq{testing::textured_image({400, 300}, 81), testing::textured_image({140, 140}, 82, 90), 60,
+                     [](int k) { return k < 10 ? 100.0 : 101.0; }, [](int k) { return cv::Point2d{170 + 0.5 * k, 130}; },
+                     false};
+  KcfConfig quantised = bacf_config();
+  quantised.scale.refine_peak = false;
+  const double refined = kcf_run(bacf_config(), seq).scale_error, stepped = kcf_run(quantised, seq).scale_error;
+  EXPECT_LT(refined, 0.003);
+  EXPECT_GT(stepped, 0.006);
+}
+
 // A small target (a 12 px patch: a 30 px window, 3x3 cells of 4 px over the target at its own
 // resolution) is worked on at min_template_size_px (64 px by default), so that fHOG has cells over
 // it. Measured: mean IoU 0.98 with both filters, 0.84 (kcf) and 0.89 (bacf) at its own resolution.
@@ -200,8 +218,8 @@ TEST(KcfOptions, ASmallTargetIsEnlargedToTheMinimumTemplate) {
 // A large target with a fine texture (150 px shrinking to 79 px; a 40 px tile of small shapes) on
 // bacf: its scale samples at a quarter of its area up to max_model_area_px (3072 in bacf_config),
 // against DSST's fixed 512 px, at which one sample pixel averages 44 of the target's and the fine
-// texture is lost. Measured: mean IoU 0.87 against 0.68; scale error over the second half 7 %
-// against 32 %.
+// texture is lost. Measured: mean IoU 0.88 against 0.83; scale error over the second half 6.6 %
+// against 10.8 % (with DSST's whole steps, refine_peak off: 0.87 against 0.71, 7.8 % against 27 %).
 TEST(KcfOptions, ALargeTargetsScaleIsJudgedOnMoreDetail) {
   cv::Mat fine;
   cv::repeat(testing::textured_image({40, 40}, 92, 30), 8, 8, fine);
@@ -211,10 +229,10 @@ TEST(KcfOptions, ALargeTargetsScaleIsJudgedOnMoreDetail) {
   KcfConfig fixed = bacf_config();
   fixed.scale.max_model_area_px = fixed.scale.model_area_px;
   const KcfRun detailed = kcf_run(bacf_config(), seq), dsst = kcf_run(fixed, seq);
-  EXPECT_GT(detailed.mean_iou, 0.8);
-  EXPECT_GT(detailed.mean_iou - dsst.mean_iou, 0.1) << dsst.mean_iou;
-  EXPECT_LT(detailed.scale_error, 0.12);
-  EXPECT_GT(dsst.scale_error, 2.0 * detailed.scale_error) << dsst.scale_error;
+  EXPECT_GT(detailed.mean_iou, 0.85);
+  EXPECT_GT(detailed.mean_iou - dsst.mean_iou, 0.03) << dsst.mean_iou;
+  EXPECT_LT(detailed.scale_error, 0.09);
+  EXPECT_GT(dsst.scale_error, 1.4 * detailed.scale_error) << dsst.scale_error;
 }
 
 // A fast target, 24 px moving 20 px a frame over a static textured background (14 frames): without

@@ -195,34 +195,68 @@ double ScaleFilter::estimate(const cv::Mat& frame, const cv::Point2d& centre, do
   // y(t) = (R_0 + 2 sum_k Re(R_k e^{2 pi i k t / S})) / S. At whole t (every scale sampled: DSST)
   // this is the inverse DFT; between samples (fDSST), its interpolation.
   const int S = factors_.cols;
-  int best = 0;
-  double best_value = -std::numeric_limits<double>::infinity();
-  for (int m = 0; m < interpolated_factors_.cols; ++m) {
+  const auto response_at = [&](int m) {
     const double t = interpolated_positions_.at<double>(m);
     double value = R[0][0];
     for (int k = 1; k <= (S - 1) / 2; ++k) {
       const double phase = 2.0 * CV_PI * k * t / S;
       value += 2.0 * (R[k][0] * std::cos(phase) - R[k][1] * std::sin(phase));
     }
+    return value;
+  };
+  const int count = interpolated_factors_.cols;
+  int best = 0;
+  double best_value = -std::numeric_limits<double>::infinity();
+  for (int m = 0; m < count; ++m) {
+    const double value = response_at(m);
     if (value > best_value) {
       best_value = value;
       best = m;
     }
   }
-  return std::clamp(scale * interpolated_factors_.at<double>(best), min_scale_, max_scale_);
+  // Below a step: the vertex of the parabola through the peak and its two neighbours, in steps of
+  // a (within half a step of the peak; none at the ends of the range or without a maximum there).
+  double steps = 0.0;
+  if (config_.refine_peak && best > 0 && best + 1 < count) {
+    const double left = response_at(best - 1), right = response_at(best + 1);
+    const double curvature = left - 2.0 * best_value + right;
+    if (curvature < 0.0) steps = std::clamp(0.5 * (left - right) / curvature, -0.5, 0.5);
+  }
+  const double factor = interpolated_factors_.at<double>(best) * std::pow(config_.scale_step, steps);
+  return std::clamp(scale * factor, min_scale_, max_scale_);
 }
 
 void ScaleFilter::learn(const cv::Mat& frame, const cv::Point2d& centre, double scale) {
-  const bool same = !last_sample_.empty() && centre == last_centre_ && scale == last_scale_;
-  const cv::Mat f = same ? last_sample_ : sample_spectra(frame, centre, scale);  // a header: shares the data
+  // The last estimate's sample, taken at the same centre, serves when the scale is the same or,
+  // with the refined peak, within half a step of it: the label is then centred where the new scale
+  // lies among the sample's scales instead of on its middle one. (Resampling on every change below
+  // a step doubles the filter's work on most frames; reusing the sample for a whole step's change
+  // or more lost accuracy, docs/vision.md.)
+  const double steps = last_sample_.empty() ? 0.0 : std::log(scale / last_scale_) / std::log(config_.scale_step);
+  const bool reuse = !last_sample_.empty() && centre == last_centre_ &&
+                     (scale == last_scale_ || (config_.refine_peak && std::abs(steps) <= 0.5));
+  const cv::Mat f = reuse ? last_sample_ : sample_spectra(frame, centre, scale);  // a header: shares the data
   last_sample_.release();
+  const double shift = reuse ? steps * factors_.cols / config_.number_of_scales : 0.0;  // in samples
+  if (shift != 0.0) {
+    // The label moved by `shift` samples: its spectrum times e^{-2 pi i k shift / S}.
+    shifted_labels_.create(labels_spectrum_.size(), labels_spectrum_.type());
+    const cv::Vec2f* g = labels_spectrum_.ptr<cv::Vec2f>();
+    cv::Vec2f* out = shifted_labels_.ptr<cv::Vec2f>();
+    for (int k = 0; k < labels_spectrum_.cols; ++k) {
+      const double phase = -2.0 * CV_PI * k * shift / factors_.cols;
+      const float c = float(std::cos(phase)), s = float(std::sin(phase));
+      out[k] = {g[k][0] * c - g[k][1] * s, g[k][0] * s + g[k][1] * c};
+    }
+  }
+  const cv::Mat& labels = shift != 0.0 ? shifted_labels_ : labels_spectrum_;
   // A = F . conj(G) per feature row, B = sum_l |F^l|^2, each interpolated with eta = learning_rate
   // (eq. 5a, 5b; the first frame takes them as they are); on the K non-negative frequencies.
   const cv::Mat denominator = summed_product(f, f);
   const bool first = numerator_.empty() || numerator_.size() != f.size();
   const float eta = first ? 1.0f : float(config_.learning_rate);
   if (first) numerator_.create(f.size(), CV_32FC2);
-  const cv::Vec2f* g = labels_spectrum_.ptr<cv::Vec2f>();
+  const cv::Vec2f* g = labels.ptr<cv::Vec2f>();
   for (int r = 0; r < f.rows; ++r) {
     const cv::Vec2f* pf = f.ptr<cv::Vec2f>(r);
     cv::Vec2f* pa = numerator_.ptr<cv::Vec2f>(r);

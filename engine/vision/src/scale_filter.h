@@ -24,7 +24,8 @@ class ScaleFilter {
   // the current one; clamped to the allowed range.
   [[nodiscard]] double estimate(const cv::Mat& frame, const cv::Point2d& centre, double scale);
   // Interpolates the model towards the sample at `centre` and `scale` (on the frame of the last
-  // estimate when they are the same: its sample is reused).
+  // estimate at the same centre and scale, or within half a step of it with refine_peak, its sample
+  // is reused).
   void learn(const cv::Mat& frame, const cv::Point2d& centre, double scale);
   // `scale` within the range estimate() keeps to (set by init).
   [[nodiscard]] double clamp(double scale) const { return std::clamp(scale, min_scale_, max_scale_); }
@@ -49,6 +50,7 @@ class ScaleFilter {
   cv::Mat dft_matrix_;       // S x 2K: the Hann window and the DFT over the scales, K = (S + 1) / 2
   // The spectra below keep the K non-negative frequencies (the samples are real).
   cv::Mat labels_spectrum_;  // 1 x K complex, DFT of the Gaussian label centred on the middle scale
+  cv::Mat shifted_labels_;   // 1 x K complex, the label of a reused sample (learn())
   cv::Mat numerator_;        // d x K complex, A = conj(G) . F (eq. 5a)
   cv::Mat denominator_;      // 1 x K complex, B = sum_l conj(F^l) . F^l (eq. 5b)
   double min_scale_ = 1.0, max_scale_ = 1.0;

@@ -25,6 +25,10 @@ struct ScaleFilterConfig {
   // Fourier series. Odd, [1, S]; = S (default): plain DSST, every scale sampled. (17, fDSST's value,
   // halves the scale filter's cost but lost accuracy on our Bag sequence; docs/vision.md.)
   int sampled_scales = 33;
+  // The scale between two steps of a: the vertex of the parabola through the response's peak and
+  // its neighbours (DSST takes the best step itself). A servo on the box's size then sees it change
+  // smoothly instead of by 2 % jumps (docs/vision.md).
+  bool refine_peak = true;
   double sigma_factor = 0.25;        // label std = sigma_factor * sqrt(S) scale steps, (0, 10]
   double lambda = 0.01;              // regularisation, (0, 1]
   double learning_rate = 0.025;      // model interpolation factor, (0, 1]
