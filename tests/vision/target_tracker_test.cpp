@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <opencv2/imgproc.hpp>
 #include <thread>
@@ -328,6 +329,9 @@ int tracked_frames_of_a_small_target(double phog_min_cell_px) {
   patch.convertTo(patch, CV_8UC3, 0.4, 60);
   TargetTrackerConfig c;
   c.phog_min_cell_px = phog_min_cell_px;
+  // The rescaled boxes are two more draws of a noisy distance, and keep some of every level's
+  // false alarms (38 frames tracked instead of 35 or fewer): off, to measure the levels alone.
+  c.phog_rescale_factor = 1.0;
   TargetTracker dat(c);
   if (!dat.start(small_target_frame(background, patch, 0), {100, 100, 8, 26}).is_ok()) return -1;
   int tracked = 0;
@@ -388,6 +392,9 @@ TEST(Dat, ValidateNamesTheKey) {
   c = TargetTrackerConfig{};
   c.phog_loss_threshold = 0;
   EXPECT_NE(message(c).find("dat.phog_loss_threshold"), std::string::npos);
+  c = TargetTrackerConfig{};
+  c.phog_rescale_factor = 0.9;  // a factor below 1 would be the same pair of sizes, inverted
+  EXPECT_NE(message(c).find("dat.phog_rescale_factor"), std::string::npos);
   c = TargetTrackerConfig{};
   c.detector.min_inliers = 2;
   EXPECT_NE(message(c).find("dat.detector.min_inliers"), std::string::npos);
@@ -493,6 +500,57 @@ TEST(Dat, ATargetHalfOutOfViewIsKeptAndOneThatLeftTheViewIsLost) {
     const TrackFrame f = kept.process(scene.frame({100 - 8 * k, 80}));
     EXPECT_EQ(f.note.find("border"), std::string::npos) << "frame " << k << ": " << f.note;
   }
+}
+
+// The PHOG check of a box whose scale lags the target's: the target grows to 1.4x its first size
+// over 24 frames about a fixed centre, then keeps it, and the tracker's scale filter cannot follow
+// (a single scale). PHOG threshold 0.05: the lagging box's distance passes it at frame 11 (0.052),
+// the right-sized box's is 0.01-0.02. With phog_rescale_factor 1.15 the box is rescaled twice
+// (frames 11 and 21) and the target stays tracked, ending at IoU 0.89; without, frame 11 is lost
+// and the target re-detected, and the box then lags again (IoU 0.71 at the end).
+TEST(Dat, APhogFalseAlarmOfALaggingScaleIsUndoneByTheTrackersSize) {
+  const cv::Mat background = testing::textured_image({480, 360}, 51), texture = testing::textured_image({320, 240}, 52, 160);
+  const cv::Point2d centre{240, 180};
+  const auto truth = [&](int k) {
+    const double g = 1.0 + 0.4 * std::min(k, 24) / 24.0;
+    return cv::Rect2d{std::round(centre.x - 80 * g), std::round(centre.y - 60 * g), std::round(160 * g), std::round(120 * g)};
+  };
+  const auto frame = [&](int k) {
+    const cv::Rect2d t = truth(k);
+    cv::Mat patch;
+    cv::resize(texture, patch, cv::Size(int(t.width), int(t.height)), 0, 0, cv::INTER_AREA);
+    return testing::paste(background, patch, cv::Point(int(t.x), int(t.y)));
+  };
+  struct Outcome {
+    int searched = 0, rescaled = 0;
+    double last_iou = 0.0;
+  };
+  const auto run = [&](double factor) {
+    TargetTrackerConfig c = config_with("bacf");
+    c.trackers.bacf.scale.number_of_scales = 1;
+    c.trackers.bacf.scale.sampled_scales = 1;
+    c.trackers.bacf.color_scale.enabled = false;
+    c.redetect_interval_frames = 0;
+    c.phog_loss_threshold = 0.05;
+    c.phog_rescale_factor = factor;
+    TargetTracker dat(c);
+    EXPECT_TRUE(dat.start(frame(0), truth(0)).is_ok());
+    Outcome o;
+    for (int k = 1; k <= 34; ++k) {
+      const TrackFrame r = dat.process(frame(k));
+      o.searched += r.mode != TrackMode::track;
+      o.rescaled += r.note.find("rescaled") != std::string::npos;
+      o.last_iou = r.has_target() ? iou(r.box, truth(k)) : 0.0;
+    }
+    return o;
+  };
+  const Outcome rescaled = run(1.15), plain = run(1.0);
+  EXPECT_EQ(rescaled.searched, 0);
+  EXPECT_GE(rescaled.rescaled, 1);
+  EXPECT_GT(rescaled.last_iou, 0.85);
+  EXPECT_GE(plain.searched, 1);  // lost on the PHOG distance, found again by the detector
+  EXPECT_EQ(plain.rescaled, 0);
+  EXPECT_GT(rescaled.last_iou, plain.last_iou + 0.1);
 }
 
 TEST(Dat, ModeNamesMatchTheWire) {

@@ -142,8 +142,7 @@ class Kcf final : public Tracker {
     }
 
     TrackerUpdate result;
-    const cv::Size2d size{target_size_.width * scale_, target_size_.height * scale_};
-    result.box = {centre_.x + 0.5 - 0.5 * size.width, centre_.y + 0.5 - 0.5 * size.height, size.width, size.height};
+    result.box = box();
     result.confidence = float(peak.value);
     result.psr = float(peak.psr);
     result.ok = std::isfinite(peak.value) && std::isfinite(peak.psr);
@@ -152,6 +151,17 @@ class Kcf final : public Tracker {
   }
 
   [[nodiscard]] bool splits_learning() const override { return true; }
+  [[nodiscard]] bool rescalable() const override { return config_.scale.enabled; }
+  // The translation and scale filters then learn at the new size (do_learn).
+  cv::Rect2d do_rescale(double factor) override {
+    scale_ = scale_filter_.clamp(scale_ * factor);
+    return box();
+  }
+  // The box of the current centre and scale (frame px, pixel-centre centre).
+  [[nodiscard]] cv::Rect2d box() const {
+    const cv::Size2d size{target_size_.width * scale_, target_size_.height * scale_};
+    return {centre_.x + 0.5 - 0.5 * size.width, centre_.y + 0.5 - 0.5 * size.height, size.width, size.height};
+  }
 
   // 3. Learning at the estimated position and scale: new coefficients (eq. 17), then linear
   //    interpolation of the model and of the coefficients (sec. 5.4). The background-aware

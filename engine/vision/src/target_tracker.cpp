@@ -74,6 +74,7 @@ void TargetTrackerConfig::validate(std::string_view prefix) const {
   detail::require_in_range(prefix, "confidence_drop_ratio", confidence_drop_ratio, 0.0, 0.999);
   detail::require_above(prefix, "confidence_mean_rate", confidence_mean_rate, 0.0, 1.0);
   detail::require_in_range(prefix, "border_margin_px", border_margin_px, 0.0, 100.0);
+  detail::require_in_range(prefix, "phog_rescale_factor", phog_rescale_factor, 1.0, 2.0);
   detail::require_in_range(prefix, "redetect_interval_frames", redetect_interval_frames, 0, 1'000'000);
 }
 
@@ -195,7 +196,16 @@ TrackFrame TargetTracker::step(const cv::Mat& frame, TrackFrame result) {
     result.tracker_confidence = update.value().confidence;
     result.tracker_psr = update.value().psr;
     box = update.value().box;
-    cause = loss_cause(frame, update.value(), result);
+    double rescale = 1.0;
+    cause = loss_cause(frame, update.value(), result, rescale);
+    if (!cause && rescale != 1.0) {
+      if (const std::optional<cv::Rect2d> rescaled = tracker_->rescale(rescale)) {
+        box = *rescaled;
+        append_note(result, "box rescaled by " + std::to_string(rescale) + ": its PHOG passes at that size");
+      } else {
+        cause = "PHOG: the tracker could not take the size that passes";
+      }
+    }
   }
   if (state_ == State::tracking) {
     if (!cause) {
@@ -238,8 +248,18 @@ TrackFrame TargetTracker::step(const cv::Mat& frame, TrackFrame result) {
   return result;
 }
 
+Result<double> TargetTracker::phog_distance(const cv::Mat& frame, const cv::Rect2d& box) const {
+  const int levels = phog_levels_for(box);
+  PhogConfig phog_config = config_.model.phog;
+  phog_config.levels = levels;
+  const Result<Phog> phog = compute_phog(frame, box, phog_config);
+  if (!phog) return Result<double>::error(phog.error());
+  return chi_square_distance(phog.value().histogram, model_->phog_by_levels[std::size_t(levels)].histogram);
+}
+
 std::optional<std::string> TargetTracker::loss_cause(const cv::Mat& frame, const TrackerUpdate& update,
-                                                     TrackFrame& result) const {
+                                                     TrackFrame& result, double& rescale) const {
+  rescale = 1.0;
   if (!update.ok) return "the tracker reports failure";
   // At the border the frame pins the box of a target that has left the view, and the PHOG of what
   // is left of it stays close to the model's: the box is kept only when the tracker's own peak
@@ -261,17 +281,36 @@ std::optional<std::string> TargetTracker::loss_cause(const cv::Mat& frame, const
              std::to_string(config_.confidence_drop_ratio) + " x its mean " + std::to_string(confidence_mean_);
     }
   }
-  const int levels = phog_levels_for(update.box);
-  PhogConfig phog_config = config_.model.phog;
-  phog_config.levels = levels;
-  const Result<Phog> phog = compute_phog(frame, update.box, phog_config);
-  if (!phog) return "PHOG: " + phog.error();
-  const double distance = chi_square_distance(phog.value().histogram, model_->phog_by_levels[std::size_t(levels)].histogram);
-  result.phog_distance = static_cast<float>(distance);
-  if (distance > config_.phog_loss_threshold) {
-    return "PHOG distance " + std::to_string(distance) + " > " + std::to_string(config_.phog_loss_threshold);
+  const Result<double> distance = phog_distance(frame, update.box);
+  if (!distance) return "PHOG: " + distance.error();
+  result.phog_distance = static_cast<float>(distance.value());
+  if (distance.value() <= config_.phog_loss_threshold) return std::nullopt;
+  // The box at a larger and a smaller size, when the tracker vouches for where it is and can take
+  // another size: the better of the two is kept if it passes.
+  const bool vouched = config_.psr_loss_threshold > 0.0 && std::isfinite(update.psr) &&
+                       update.psr >= config_.psr_loss_threshold &&
+                       !(update.confidence < config_.confidence_drop_ratio * confidence_mean_);
+  if (config_.phog_rescale_factor > 1.0 && vouched && tracker_->rescalable()) {
+    const cv::Point2d centre{update.box.x + 0.5 * update.box.width, update.box.y + 0.5 * update.box.height};
+    double best = distance.value();
+    for (const double factor : {config_.phog_rescale_factor, 1.0 / config_.phog_rescale_factor}) {
+      const cv::Size2d size{factor * update.box.width, factor * update.box.height};
+      const cv::Rect2d box =
+          cv::Rect2d{centre.x - 0.5 * size.width, centre.y - 0.5 * size.height, size.width, size.height} &
+          cv::Rect2d{0.0, 0.0, double(frame_size_.width), double(frame_size_.height)};
+      const Result<double> d = box.area() > 0.0 ? phog_distance(frame, box) : Result<double>::error("empty");
+      if (d && d.value() < best) {
+        best = d.value();
+        rescale = factor;
+      }
+    }
+    if (best <= config_.phog_loss_threshold) {
+      result.phog_distance = static_cast<float>(best);
+      return std::nullopt;
+    }
+    rescale = 1.0;
   }
-  return std::nullopt;
+  return "PHOG distance " + std::to_string(distance.value()) + " > " + std::to_string(config_.phog_loss_threshold);
 }
 
 FrameFollowUp TargetTracker::finish_frame() {

@@ -60,6 +60,12 @@ Status Tracker::learn() {
   return Status::ok();
 }
 
+std::optional<cv::Rect2d> Tracker::rescale(double factor) {
+  if (!rescalable() || !learning_pending_ || !std::isfinite(factor) || !(factor > 0.0)) return std::nullopt;
+  const cv::Rect2d box = do_rescale(factor);
+  return finite(box) ? std::optional<cv::Rect2d>{clip_to_image(box, frame_size_)} : std::nullopt;
+}
+
 Result<TrackerUpdate> Tracker::estimate(const cv::Mat& frame) {
   if (Status s = learn(); !s) return Result<TrackerUpdate>::error(s.message());
   if (!initialized_) return Result<TrackerUpdate>::error(std::string{name()} + ": not initialised");

@@ -64,6 +64,13 @@ struct TargetTrackerConfig {
   // right (docs/vision.md, "At the image border"). false: the border is not looked at.
   bool lose_at_border = true;
   double border_margin_px = 0.0;       // [0, 100]
+  // A box the PHOG check would lose, while the tracker vouches for it (a PSR that passes
+  // psr_loss_threshold > 0, and the confidence cue), is tried at this factor and its inverse about
+  // its centre; when one passes the check, the tracker takes that size (Tracker::rescale) and the
+  // target is kept. The false alarm it undoes is a box whose scale lags the target's (the PHOG of
+  // part of the target, or of too much background). Only trackers that can rescale (our KCF);
+  // 1 = off. [1, 2]. (docs/vision.md, "The PHOG scale check")
+  double phog_rescale_factor = 1.15;
   int redetect_interval_frames = 150;  // forced detection every N tracked frames (drift); 0 = off, [0, 1e6]
   // While searching, the tracker keeps running; when its box passes the loss checks again and the
   // detector has not found the target, tracking resumes from it.
@@ -170,7 +177,12 @@ class TargetTracker {
  private:
   enum class State { idle, tracking, searching };
   TrackFrame step(const cv::Mat& frame, TrackFrame result);
-  std::optional<std::string> loss_cause(const cv::Mat& frame, const TrackerUpdate& update, TrackFrame& result) const;
+  // Why the tracked `update` is lost, or nullopt when it is kept. `rescale`: the factor the
+  // tracker's box is to be scaled by to be kept (1: as it is; phog_rescale_factor).
+  std::optional<std::string> loss_cause(const cv::Mat& frame, const TrackerUpdate& update, TrackFrame& result,
+                                        double& rescale) const;
+  // The PHOG distance of `box` in `frame` to the model (the levels the box's size allows).
+  [[nodiscard]] Result<double> phog_distance(const cv::Mat& frame, const cv::Rect2d& box) const;
   bool adopt_detection(const cv::Mat& frame, const DetectionResult& detection, TrackFrame& result);
   // A periodic re-detection's result on `frame` into `out` (restart the tracker when found).
   void apply_redetection(const cv::Mat& frame, const Result<DetectionResult>& detection, FrameFollowUp& out);

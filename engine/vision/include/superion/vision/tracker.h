@@ -6,6 +6,7 @@
 #include <opencv2/core.hpp>
 
 #include <limits>
+#include <optional>
 #include <string_view>
 
 #include "superion/common/result.h"
@@ -56,6 +57,14 @@ class Tracker {
   void reset();
   [[nodiscard]] bool initialized() const { return initialized_; }
 
+  // Whether rescale() can change this tracker's box (our KCF with its scale filter).
+  [[nodiscard]] virtual bool rescalable() const { return false; }
+  // Scales the last estimate's box by `factor` about its centre before the model learns from the
+  // frame (between estimate() and learn()), within the tracker's own size bounds: the box it then
+  // tracks and learns, clipped to the frame. nullopt (and nothing changes) when the tracker is not
+  // rescalable, no learning is pending, or the factor is not a positive finite number.
+  std::optional<cv::Rect2d> rescale(double factor);
+
  protected:
   enum class Input { gray8, bgr8 };
   // The frame format do_init / do_update receive.
@@ -67,6 +76,8 @@ class Tracker {
   virtual TrackerUpdate do_update(const cv::Mat& frame) = 0;
   [[nodiscard]] virtual bool splits_learning() const { return false; }
   virtual void do_learn() {}
+  // rescale()'s work: the new box (frame px, not yet clipped). Called only when rescalable().
+  virtual cv::Rect2d do_rescale(double /*factor*/) { return {}; }
   virtual void do_reset() = 0;
 
  private:
