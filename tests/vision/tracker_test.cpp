@@ -5,6 +5,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
+#include <memory>
+#include <optional>
 #include <opencv2/imgproc.hpp>
 
 #include "superion/vision/quad.h"
@@ -216,6 +219,53 @@ TEST(Kcf, ReportsAPeakAndAPsrThatFallWhenTheTargetVanishes) {
   std::unique_ptr<Tracker> other = make_opencv_kcf_tracker();
   ASSERT_TRUE(other->init(testing::paste(background, patch, {100, 80}), {100, 80, 60, 60}).is_ok());
   EXPECT_TRUE(std::isnan(other->update(testing::paste(background, patch, {104, 82})).value().psr));
+}
+
+// Tracker::rescale: between an estimate and its learning our KCF takes a box scaled about its
+// centre, and tracks and learns at that size; outside that window, without a scale filter, or for
+// a tracker that cannot, nothing changes.
+TEST(Kcf, RescaleScalesTheEstimatedBoxBeforeTheModelLearns) {
+  const cv::Mat background = testing::textured_image({320, 240}, 41);
+  const cv::Mat patch = testing::textured_image({60, 60}, 42, 60);
+  const cv::Mat first = testing::paste(background, patch, {100, 80}), next = testing::paste(background, patch, {104, 82});
+  std::unique_ptr<Tracker> kcf = make_kcf_tracker();
+  ASSERT_TRUE(kcf->init(first, {100, 80, 60, 60}).is_ok());
+  EXPECT_TRUE(kcf->rescalable());
+  EXPECT_FALSE(kcf->rescale(1.2).has_value());  // no estimate pending
+  const Result<TrackerUpdate> estimate = kcf->estimate(next);
+  ASSERT_TRUE(estimate.is_ok());
+  EXPECT_FALSE(kcf->rescale(0.0).has_value());
+  EXPECT_FALSE(kcf->rescale(std::numeric_limits<double>::quiet_NaN()).has_value());
+  const std::optional<cv::Rect2d> rescaled = kcf->rescale(1.2);
+  ASSERT_TRUE(rescaled.has_value());
+  const cv::Rect2d& e = estimate.value().box;
+  EXPECT_NEAR(rescaled->width, 1.2 * e.width, 1e-6);
+  EXPECT_NEAR(rescaled->height, 1.2 * e.height, 1e-6);
+  EXPECT_NEAR(rescaled->x + 0.5 * rescaled->width, e.x + 0.5 * e.width, 1e-6);
+  EXPECT_NEAR(rescaled->y + 0.5 * rescaled->height, e.y + 0.5 * e.height, 1e-6);
+  ASSERT_TRUE(kcf->learn().is_ok());
+  EXPECT_FALSE(kcf->rescale(1.2).has_value());  // learnt: nothing pending
+  // The next frame is searched from the new size: the box is larger than a twin tracker's that was
+  // not rescaled (the scale filter then pulls it back towards the target's size: 64.6 px here,
+  // from 71.3, where the twin's is 59.2).
+  std::unique_ptr<Tracker> twin = make_kcf_tracker();
+  ASSERT_TRUE(twin->init(first, {100, 80, 60, 60}).is_ok());
+  ASSERT_TRUE(twin->update(next).is_ok());
+  const Result<TrackerUpdate> after = kcf->update(next), twin_after = twin->update(next);
+  ASSERT_TRUE(after.is_ok() && twin_after.is_ok());
+  EXPECT_GT(after.value().box.width, 1.05 * twin_after.value().box.width) << twin_after.value().box.width;
+  // Without a scale filter, and for a tracker that cannot rescale: nothing.
+  KcfConfig fixed;
+  fixed.scale.enabled = false;
+  std::unique_ptr<Tracker> plain = make_kcf_tracker(fixed);
+  ASSERT_TRUE(plain->init(first, {100, 80, 60, 60}).is_ok());
+  ASSERT_TRUE(plain->estimate(next).is_ok());
+  EXPECT_FALSE(plain->rescalable());
+  EXPECT_FALSE(plain->rescale(1.2).has_value());
+  std::unique_ptr<Tracker> csrt = std::move(make_tracker("opencv-csrt")).value();
+  ASSERT_TRUE(csrt->init(first, {100, 80, 60, 60}).is_ok());
+  ASSERT_TRUE(csrt->estimate(next).is_ok());
+  EXPECT_FALSE(csrt->rescale(1.2).has_value());
 }
 
 }  // namespace
