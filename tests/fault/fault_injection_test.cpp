@@ -128,7 +128,9 @@ TEST_F(FaultInjection, ARestartedConsoleHasTheWholePictureWithinTwoSeconds) {
   start_vehicle(121);
   auto console = start_console(121);
   ASSERT_GT(acquire_and_engage(*console), 0.03) << console->output();
-  ASSERT_TRUE(console->wait_for_line("\"event\":\"complete\"", 10s)) << console->output();
+  // "complete" is printed once; it may have gone by while the ROI's answer was awaited.
+  ASSERT_TRUE(console->has_read("\"event\":\"complete\"") || console->wait_for_line("\"event\":\"complete\"", 10s))
+      << console->output();
   kill(console->pid(), SIGKILL);
   console->wait_exit(5s);
   auto again = start_console(121);

@@ -102,6 +102,10 @@ class ChildProcess {
     return std::nullopt;
   }
 
+  // Whether a line already read (by an earlier wait_for_line, which skips the lines it does not
+  // want) contained text. A one-off line can go by while a test waits for another one.
+  [[nodiscard]] bool has_read(const std::string& text) const { return output_.find(text) != std::string::npos; }
+
   // Everything read so far (for failure messages).
   std::string output() {
     char buf[4096];
