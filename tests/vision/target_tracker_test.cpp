@@ -396,6 +396,9 @@ TEST(Dat, ValidateNamesTheKey) {
   c.phog_rescale_factor = 0.9;  // a factor below 1 would be the same pair of sizes, inverted
   EXPECT_NE(message(c).find("dat.phog_rescale_factor"), std::string::npos);
   c = TargetTrackerConfig{};
+  c.hold_frames = -1;
+  EXPECT_NE(message(c).find("dat.hold_frames"), std::string::npos);
+  c = TargetTrackerConfig{};
   c.detector.min_inliers = 2;
   EXPECT_NE(message(c).find("dat.detector.min_inliers"), std::string::npos);
   c = TargetTrackerConfig{};
@@ -551,6 +554,51 @@ TEST(Dat, APhogFalseAlarmOfALaggingScaleIsUndoneByTheTrackersSize) {
   EXPECT_GE(plain.searched, 1);  // lost on the PHOG distance, found again by the detector
   EXPECT_EQ(plain.rescaled, 0);
   EXPECT_GT(rescaled.last_iou, plain.last_iou + 0.1);
+}
+
+// A target covered for 6 frames by something else that moves with it (the evaluator's `occlude`
+// copy), with no detector to find it again (a textureless model, as both development sequences'
+// are). The tracker's confidence drops on the cover; it holds its box, coasting, instead of
+// following and learning the cover: mean IoU 0.91 over the covered frames, against 0.63 when it
+// follows the cover. Both are on the target after the cover here (least IoU 0.98 and 0.97); on the
+// evaluator's copies the learnt cover costs frames after it too (docs/vision.md).
+struct CoverRun {
+  int held = 0;               // frames with the hold's note
+  double covered_iou = 0.0;   // mean over the covered frames
+  double after_iou = 1.0;     // the least over the 10 frames after
+};
+CoverRun track_through_a_cover(int hold_frames) {
+  const cv::Mat background = testing::textured_image({480, 360}, 51);
+  const cv::Mat target = testing::textured_image({160, 120}, 52, 160);
+  const cv::Mat cover = testing::textured_image({184, 144}, 53, 40);
+  const auto at = [](int k) { return cv::Point{100 + 3 * k, 80 + 2 * k}; };
+  TargetTrackerConfig c;
+  c.model.min_keypoints = 100000;  // no detector
+  c.hold_frames = hold_frames;
+  TargetTracker dat(c);
+  CoverRun run;
+  if (!dat.start(testing::paste(background, target, at(0)), Scene::box(at(0))).is_ok()) return {-1, 0.0, 0.0};
+  for (int k = 1; k <= 26; ++k) {
+    cv::Mat frame = testing::paste(background, target, at(k));
+    const bool covered = k > 10 && k <= 16;
+    if (covered) frame = testing::paste(frame, cover, at(k) - cv::Point{12, 12});
+    const TrackFrame r = dat.process(frame);
+    if (r.note.find("the tracker holds") != std::string::npos) ++run.held;
+    const double overlap = r.has_target() ? iou(r.box, Scene::box(at(k))) : 0.0;
+    if (covered) run.covered_iou += overlap / 6.0;
+    if (k > 16) run.after_iou = std::min(run.after_iou, overlap);
+  }
+  return run;
+}
+
+TEST(Dat, ACoveredTargetIsHeldNotFollowedAndTrackedWhenItShowsAgain) {
+  const CoverRun held = track_through_a_cover(8), followed = track_through_a_cover(0);
+  ASSERT_GE(held.held, 0) << "start refused";
+  EXPECT_GE(held.held, 5);  // of the 6 covered frames
+  EXPECT_EQ(followed.held, 0);
+  EXPECT_GT(held.covered_iou, 0.8);
+  EXPECT_GT(held.covered_iou, followed.covered_iou + 0.15);
+  EXPECT_GT(held.after_iou, 0.9);
 }
 
 TEST(Dat, ModeNamesMatchTheWire) {

@@ -268,5 +268,59 @@ TEST(Kcf, RescaleScalesTheEstimatedBoxBeforeTheModelLearns) {
   EXPECT_FALSE(csrt->rescale(1.2).has_value());
 }
 
+// A frame on which the target is hidden: hold() undoes the estimate (the box goes back, moved on
+// by the predicted motion when the tracker predicts one) and drops the frame's learning, so the
+// model does not take in what covers the target.
+TEST(Kcf, HoldUndoesTheEstimateAndItsLearning) {
+  const cv::Mat background = testing::textured_image({320, 240}, 41);
+  const cv::Mat patch = testing::textured_image({60, 60}, 42, 60);
+  const cv::Mat cover = testing::textured_image({72, 72}, 43, 120);  // another texture in front
+  const auto at = [&](int k) { return cv::Point{100 + 4 * k, 80}; };
+  const auto frame = [&](int k) { return testing::paste(background, patch, at(k)); };
+  const auto covered = [&](int k) { return testing::paste(frame(k), cover, at(k) - cv::Point{6, 6}); };
+  for (const bool predicts : {false, true}) {
+    SCOPED_TRACE(predicts ? "bacf (motion prediction)" : "kcf");
+    const KcfConfig config = predicts ? bacf_config() : KcfConfig{};
+    std::unique_ptr<Tracker> kcf = make_kcf_tracker(config), twin = make_kcf_tracker(config);
+    ASSERT_TRUE(kcf->init(frame(0), {100, 80, 60, 60}).is_ok());
+    ASSERT_TRUE(twin->init(frame(0), {100, 80, 60, 60}).is_ok());
+    EXPECT_TRUE(kcf->holdable());
+    EXPECT_FALSE(kcf->hold().has_value());  // no estimate pending
+    cv::Rect2d last;
+    for (int k = 1; k <= 6; ++k) {
+      const Result<TrackerUpdate> u = kcf->update(frame(k));
+      ASSERT_TRUE(u.is_ok() && twin->update(frame(k)).is_ok());
+      last = u.value().box;
+    }
+    ASSERT_TRUE(kcf->estimate(covered(7)).is_ok());
+    const std::optional<cv::Rect2d> held = kcf->hold();
+    ASSERT_TRUE(held.has_value());
+    EXPECT_FALSE(kcf->learning_pending());
+    EXPECT_FALSE(kcf->hold().has_value());  // undone once
+    EXPECT_DOUBLE_EQ(held->width, last.width);
+    EXPECT_DOUBLE_EQ(held->height, last.height);
+    const double moved = held->x - last.x;
+    if (predicts) {
+      EXPECT_GT(moved, 0.5);  // on along the target's motion, 4 px a frame (smoothed)
+      EXPECT_LT(moved, 4.5);
+    } else {
+      EXPECT_DOUBLE_EQ(moved, 0.0);
+    }
+    // The twin learns the covered frame; the held tracker does not: on the next frame, with the
+    // target in view again, its peak is the higher.
+    ASSERT_TRUE(twin->update(covered(7)).is_ok());
+    const Result<TrackerUpdate> after = kcf->update(frame(8)), twin_after = twin->update(frame(8));
+    ASSERT_TRUE(after.is_ok() && twin_after.is_ok());
+    EXPECT_GT(after.value().confidence, twin_after.value().confidence);
+    EXPECT_GT(iou(after.value().box, {double(at(8).x), double(at(8).y), 60, 60}), 0.7);
+  }
+  // A tracker that learns within its estimate cannot undo it.
+  std::unique_ptr<Tracker> csrt = std::move(make_tracker("opencv-csrt")).value();
+  ASSERT_TRUE(csrt->init(frame(0), {100, 80, 60, 60}).is_ok());
+  ASSERT_TRUE(csrt->estimate(frame(1)).is_ok());
+  EXPECT_FALSE(csrt->holdable());
+  EXPECT_FALSE(csrt->hold().has_value());
+}
+
 }  // namespace
 }  // namespace superion::vision

@@ -96,6 +96,9 @@ class Kcf final : public Tracker {
     //    position, f(z) = F^-1(F(k^{xz}) . alpha^) (kernelized) or F^-1(sum_c conj(g^_c) . z^_c)
     //    (background-aware), and its peak, refined below a cell.
     const cv::Point2d previous = centre_;
+    held_centre_ = centre_;
+    held_scale_ = scale_;
+    held_velocity_ = velocity_;
     const Sample z = features(frame, clamp_to(frame, centre_ + config_.motion_prediction * velocity_));
     cv::Mat response;
     if (background_aware()) {
@@ -155,6 +158,15 @@ class Kcf final : public Tracker {
   // The translation and scale filters then learn at the new size (do_learn).
   cv::Rect2d do_rescale(double factor) override {
     scale_ = scale_filter_.clamp(scale_ * factor);
+    return box();
+  }
+  [[nodiscard]] bool holdable() const override { return true; }
+  cv::Rect2d do_hold() override {
+    // Coasting: where it was, moved on by the predicted motion (none without motion_prediction).
+    centre_ = clamp_to(learn_frame_, held_centre_ + config_.motion_prediction * held_velocity_);
+    learn_frame_.release();
+    scale_ = held_scale_;
+    velocity_ = held_velocity_;
     return box();
   }
   // The box of the current centre and scale (frame px, pixel-centre centre).
@@ -292,6 +304,8 @@ class Kcf final : public Tracker {
   cv::Point2d centre_;      // pixel-centre coordinates
   double scale_ = 1.0;
   cv::Point2d velocity_;    // frame px per frame, smoothed (motion_prediction)
+  cv::Point2d held_centre_, held_velocity_;  // before the last estimate (hold)
+  double held_scale_ = 1.0;
   cv::Size cells_, patch_size_;
   cv::Size2d window_size_;  // frame px at scale 1
   cv::Mat cosine_window_, labels_spectrum_, alpha_spectrum_;

@@ -75,6 +75,7 @@ void TargetTrackerConfig::validate(std::string_view prefix) const {
   detail::require_above(prefix, "confidence_mean_rate", confidence_mean_rate, 0.0, 1.0);
   detail::require_in_range(prefix, "border_margin_px", border_margin_px, 0.0, 100.0);
   detail::require_in_range(prefix, "phog_rescale_factor", phog_rescale_factor, 1.0, 2.0);
+  detail::require_in_range(prefix, "hold_frames", hold_frames, 0, 1000);
   detail::require_in_range(prefix, "redetect_interval_frames", redetect_interval_frames, 0, 1'000'000);
 }
 
@@ -96,6 +97,7 @@ void TargetTracker::reset() {
   state_ = State::idle;
   frame_size_ = {};
   frames_since_detection_ = 0;
+  held_frames_ = 0;
   confidence_mean_ = std::numeric_limits<double>::quiet_NaN();
 }
 
@@ -130,6 +132,7 @@ Result<TrackFrame> TargetTracker::start(const cv::Mat& frame, const cv::Rect2d& 
   state_ = State::tracking;
   frame_size_ = model_->image_size;
   frames_since_detection_ = 0;
+  held_frames_ = 0;
   confidence_mean_ = std::numeric_limits<double>::quiet_NaN();
 
   result.mode = TrackMode::track;
@@ -196,14 +199,37 @@ TrackFrame TargetTracker::step(const cv::Mat& frame, TrackFrame result) {
     result.tracker_confidence = update.value().confidence;
     result.tracker_psr = update.value().psr;
     box = update.value().box;
-    double rescale = 1.0;
-    cause = loss_cause(frame, update.value(), result, rescale);
-    if (!cause && rescale != 1.0) {
-      if (const std::optional<cv::Rect2d> rescaled = tracker_->rescale(rescale)) {
-        box = *rescaled;
-        append_note(result, "box rescaled by " + std::to_string(rescale) + ": its PHOG passes at that size");
-      } else {
-        cause = "PHOG: the tracker could not take the size that passes";
+    // A tracked target hidden for a moment: the tracker holds instead of following and learning
+    // what is in front of it. The held box is the frame's box when nothing could find the target
+    // again (no detector) and it is off the border (there the border rule decides: the frame pins
+    // the box of a target leaving the view); otherwise the frame is lost, the tracker held.
+    const std::optional<std::string> doubt = tracker_doubt(update.value());
+    if (!doubt) held_frames_ = 0;
+    std::optional<cv::Rect2d> held;
+    if (state_ == State::tracking && doubt && update.value().ok && held_frames_ < config_.hold_frames) {
+      held = tracker_->hold();
+    }
+    if (held) {
+      ++held_frames_;
+      const bool at_border = config_.lose_at_border && touches_border(*held, frame_size_, config_.border_margin_px);
+      if (!detector_.has_model() && !at_border) {
+        result.mode = TrackMode::track;
+        set_box(result, *held);
+        append_note(result, "the tracker holds (" + *doubt + "), frame " + std::to_string(held_frames_) + " of " +
+                                std::to_string(config_.hold_frames) + ": coasting, not learning");
+        return result;
+      }
+      cause = (at_border ? "at the image border: " : "") + *doubt + " (the tracker held)";
+    } else {
+      double rescale = 1.0;
+      cause = loss_cause(frame, update.value(), result, rescale);
+      if (!cause && rescale != 1.0) {
+        if (const std::optional<cv::Rect2d> rescaled = tracker_->rescale(rescale)) {
+          box = *rescaled;
+          append_note(result, "box rescaled by " + std::to_string(rescale) + ": its PHOG passes at that size");
+        } else {
+          cause = "PHOG: the tracker could not take the size that passes";
+        }
       }
     }
   }
@@ -257,6 +283,18 @@ Result<double> TargetTracker::phog_distance(const cv::Mat& frame, const cv::Rect
   return chi_square_distance(phog.value().histogram, model_->phog_by_levels[std::size_t(levels)].histogram);
 }
 
+std::optional<std::string> TargetTracker::tracker_doubt(const TrackerUpdate& update) const {
+  // !(NaN < t): a cue the tracker does not give never fires.
+  if (config_.psr_loss_threshold > 0.0 && update.psr < config_.psr_loss_threshold) {
+    return "tracker PSR " + std::to_string(update.psr) + " < " + std::to_string(config_.psr_loss_threshold);
+  }
+  if (config_.confidence_drop_ratio > 0.0 && update.confidence < config_.confidence_drop_ratio * confidence_mean_) {
+    return "tracker confidence " + std::to_string(update.confidence) + " < " +
+           std::to_string(config_.confidence_drop_ratio) + " x its mean " + std::to_string(confidence_mean_);
+  }
+  return std::nullopt;
+}
+
 std::optional<std::string> TargetTracker::loss_cause(const cv::Mat& frame, const TrackerUpdate& update,
                                                      TrackFrame& result, double& rescale) const {
   rescale = 1.0;
@@ -268,28 +306,16 @@ std::optional<std::string> TargetTracker::loss_cause(const cv::Mat& frame, const
   if (at_border && !(config_.psr_loss_threshold > 0.0 && std::isfinite(update.psr))) {
     return "the box reaches the image border (and the tracker gives no PSR to trust it there)";
   }
-  // The tracker's own cues, when the detector can undo a loss or at the border; NaN never fires:
-  // !(NaN < t).
-  if (detector_.has_model() || at_border) {
-    if (config_.psr_loss_threshold > 0.0 && update.psr < config_.psr_loss_threshold) {
-      return std::string(at_border ? "at the image border: " : "") + "tracker PSR " + std::to_string(update.psr) +
-             " < " + std::to_string(config_.psr_loss_threshold);
-    }
-    if (config_.confidence_drop_ratio > 0.0 && update.confidence < config_.confidence_drop_ratio * confidence_mean_) {
-      return std::string(at_border ? "at the image border: " : "") + "tracker confidence " +
-             std::to_string(update.confidence) + " < " +
-             std::to_string(config_.confidence_drop_ratio) + " x its mean " + std::to_string(confidence_mean_);
-    }
-  }
+  // The tracker's own cues, when the detector can undo a loss or at the border.
+  const std::optional<std::string> doubt = tracker_doubt(update);
+  if (doubt && (detector_.has_model() || at_border)) return (at_border ? "at the image border: " : "") + *doubt;
   const Result<double> distance = phog_distance(frame, update.box);
   if (!distance) return "PHOG: " + distance.error();
   result.phog_distance = static_cast<float>(distance.value());
   if (distance.value() <= config_.phog_loss_threshold) return std::nullopt;
   // The box at a larger and a smaller size, when the tracker vouches for where it is and can take
   // another size: the better of the two is kept if it passes.
-  const bool vouched = config_.psr_loss_threshold > 0.0 && std::isfinite(update.psr) &&
-                       update.psr >= config_.psr_loss_threshold &&
-                       !(update.confidence < config_.confidence_drop_ratio * confidence_mean_);
+  const bool vouched = config_.psr_loss_threshold > 0.0 && std::isfinite(update.psr) && !doubt;
   if (config_.phog_rescale_factor > 1.0 && vouched && tracker_->rescalable()) {
     const cv::Point2d centre{update.box.x + 0.5 * update.box.width, update.box.y + 0.5 * update.box.height};
     double best = distance.value();
@@ -404,6 +430,7 @@ bool TargetTracker::adopt_detection(const cv::Mat& frame, const DetectionResult&
   }
   state_ = State::tracking;
   frames_since_detection_ = 0;
+  held_frames_ = 0;
   confidence_mean_ = std::numeric_limits<double>::quiet_NaN();  // a new start for the tracker
   result.mode = TrackMode::detect;
   result.corners = detection.corners;

@@ -66,6 +66,13 @@ std::optional<cv::Rect2d> Tracker::rescale(double factor) {
   return finite(box) ? std::optional<cv::Rect2d>{clip_to_image(box, frame_size_)} : std::nullopt;
 }
 
+std::optional<cv::Rect2d> Tracker::hold() {
+  if (!holdable() || !learning_pending_) return std::nullopt;
+  learning_pending_ = false;
+  const cv::Rect2d box = do_hold();
+  return finite(box) ? std::optional<cv::Rect2d>{clip_to_image(box, frame_size_)} : std::nullopt;
+}
+
 Result<TrackerUpdate> Tracker::estimate(const cv::Mat& frame) {
   if (Status s = learn(); !s) return Result<TrackerUpdate>::error(s.message());
   if (!initialized_) return Result<TrackerUpdate>::error(std::string{name()} + ": not initialised");

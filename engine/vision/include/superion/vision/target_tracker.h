@@ -71,6 +71,14 @@ struct TargetTrackerConfig {
   // part of the target, or of too much background). Only trackers that can rescale (our KCF);
   // 1 = off. [1, 2]. (docs/vision.md, "The PHOG scale check")
   double phog_rescale_factor = 1.15;
+  // When the tracker's own cues doubt a tracked box (the PSR below psr_loss_threshold, or the
+  // confidence below confidence_drop_ratio x its mean: a target covered for a moment), the tracker
+  // holds (Tracker::hold): it drops the frame's estimate and learning and coasts at its predicted
+  // motion, for at most this many frames in a row; after them its estimate is taken again. Without
+  // a detector, and off the image border, the held box is the frame's tracked box; with one, or at
+  // the border (the border rule), the frame is lost and searched as before, the tracker held. Only
+  // trackers that can hold (our KCF); 0 = off. [0, 1000] (docs/vision.md, "The occlusion hold")
+  int hold_frames = 8;
   int redetect_interval_frames = 150;  // forced detection every N tracked frames (drift); 0 = off, [0, 1e6]
   // While searching, the tracker keeps running; when its box passes the loss checks again and the
   // detector has not found the target, tracking resumes from it.
@@ -183,6 +191,9 @@ class TargetTracker {
                                         double& rescale) const;
   // The PHOG distance of `box` in `frame` to the model (the levels the box's size allows).
   [[nodiscard]] Result<double> phog_distance(const cv::Mat& frame, const cv::Rect2d& box) const;
+  // Why the tracker's own cues (PSR, confidence against its mean) doubt its box; nothing when
+  // they do not, or when it gives none (NaN never fires).
+  [[nodiscard]] std::optional<std::string> tracker_doubt(const TrackerUpdate& update) const;
   bool adopt_detection(const cv::Mat& frame, const DetectionResult& detection, TrackFrame& result);
   // A periodic re-detection's result on `frame` into `out` (restart the tracker when found).
   void apply_redetection(const cv::Mat& frame, const Result<DetectionResult>& detection, FrameFollowUp& out);
@@ -205,6 +216,7 @@ class TargetTracker {
   State state_ = State::idle;
   cv::Size frame_size_;
   int frames_since_detection_ = 0;
+  int held_frames_ = 0;  // consecutive frames the tracker has held (hold_frames)
   std::optional<PendingFrame> pending_frame_;  // processed, not yet finished
   double confidence_mean_ = std::numeric_limits<double>::quiet_NaN();  // over verified tracked frames
 };

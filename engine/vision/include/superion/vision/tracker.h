@@ -64,6 +64,13 @@ class Tracker {
   // tracks and learns, clipped to the frame. nullopt (and nothing changes) when the tracker is not
   // rescalable, no learning is pending, or the factor is not a positive finite number.
   std::optional<cv::Rect2d> rescale(double factor);
+  // Undoes the last estimate (between estimate() and learn()), for a frame on which the target is
+  // hidden: the tracker goes back to the box it had before that frame, moved on by its predicted
+  // motion if it predicts one (our KCF's motion_prediction), and the pending learning is dropped.
+  // The box held (clipped to the frame), or nullopt (and nothing changes) when the tracker cannot
+  // (holdable() false) or no learning is pending.
+  [[nodiscard]] virtual bool holdable() const { return false; }
+  std::optional<cv::Rect2d> hold();
 
  protected:
   enum class Input { gray8, bgr8 };
@@ -78,6 +85,8 @@ class Tracker {
   virtual void do_learn() {}
   // rescale()'s work: the new box (frame px, not yet clipped). Called only when rescalable().
   virtual cv::Rect2d do_rescale(double /*factor*/) { return {}; }
+  // hold()'s work: the state before the last estimate, and the box of it (frame px).
+  virtual cv::Rect2d do_hold() { return {}; }
   virtual void do_reset() = 0;
 
  private:
