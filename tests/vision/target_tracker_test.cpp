@@ -601,6 +601,39 @@ TEST(Dat, ACoveredTargetIsHeldNotFollowedAndTrackedWhenItShowsAgain) {
   EXPECT_GT(held.after_iou, 0.9);
 }
 
+// With a detector (a textured target) a covered frame is lost and searched; the tracker, kept
+// running meanwhile, used to learn a long cover and re-acquire it (here after 8 of the 20 covered
+// frames, the "track" then on the cover). Held while its cues doubt it, it does not: every
+// covered frame is lost, and the detector finds the target on the first frame it shows again.
+TEST(Dat, ALongCoverIsNotReacquiredAndTheTargetIsDetectedWhenItShowsAgain) {
+  const cv::Mat background = testing::textured_image({480, 360}, 51);
+  const cv::Mat target = testing::textured_image({160, 120}, 52, 160);
+  const cv::Mat cover = testing::textured_image({184, 144}, 53, 40);
+  const auto at = [](int k) { return cv::Point{100 + 3 * k, 80 + 2 * k}; };
+  for (const int hold_frames : {8, 0}) {
+    SCOPED_TRACE("hold_frames " + std::to_string(hold_frames));
+    TargetTrackerConfig c;
+    c.hold_frames = hold_frames;
+    TargetTracker dat(c);
+    ASSERT_TRUE(dat.start(testing::paste(background, target, at(0)), Scene::box(at(0))).is_ok());
+    ASSERT_TRUE(dat.model_quality().textured);
+    int tracked_on_the_cover = 0;
+    for (int k = 1; k <= 30; ++k) {
+      const cv::Mat frame = testing::paste(testing::paste(background, target, at(k)), cover, at(k) - cv::Point{12, 12});
+      const TrackFrame r = dat.process(k <= 10 ? testing::paste(background, target, at(k)) : frame);
+      if (k > 10 && r.has_target()) ++tracked_on_the_cover;
+    }
+    const TrackFrame shown = dat.process(testing::paste(background, target, at(31)));
+    if (hold_frames > 0) {
+      EXPECT_EQ(tracked_on_the_cover, 0);
+      EXPECT_EQ(shown.mode, TrackMode::detect) << shown.note;
+      EXPECT_GT(iou(shown.box, Scene::box(at(31))), 0.9);
+    } else {
+      EXPECT_GE(tracked_on_the_cover, 5);  // re-acquired on the cover
+    }
+  }
+}
+
 TEST(Dat, ModeNamesMatchTheWire) {
   EXPECT_EQ(to_string(TrackMode::detect), "detect");
   EXPECT_EQ(to_string(TrackMode::track), "track");

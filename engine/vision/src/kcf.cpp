@@ -161,9 +161,9 @@ class Kcf final : public Tracker {
     return box();
   }
   [[nodiscard]] bool holdable() const override { return true; }
-  cv::Rect2d do_hold() override {
+  cv::Rect2d do_hold(bool coast) override {
     // Coasting: where it was, moved on by the predicted motion (none without motion_prediction).
-    centre_ = clamp_to(learn_frame_, held_centre_ + config_.motion_prediction * held_velocity_);
+    centre_ = coast ? clamp_to(learn_frame_, held_centre_ + config_.motion_prediction * held_velocity_) : held_centre_;
     learn_frame_.release();
     scale_ = held_scale_;
     velocity_ = held_velocity_;

@@ -202,12 +202,19 @@ TrackFrame TargetTracker::step(const cv::Mat& frame, TrackFrame result) {
     // A tracked target hidden for a moment: the tracker holds instead of following and learning
     // what is in front of it. The held box is the frame's box when nothing could find the target
     // again (no detector) and it is off the border (there the border rule decides: the frame pins
-    // the box of a target leaving the view); otherwise the frame is lost, the tracker held.
+    // the box of a target leaving the view); otherwise the frame is lost, the tracker held. (A
+    // textureless target lost on PHOG is not held while searched for: the tracker is then the only
+    // way back, and its cues doubt many a correct frame there, docs/vision.md.)
     const std::optional<std::string> doubt = tracker_doubt(update.value());
     if (!doubt) held_frames_ = 0;
     std::optional<cv::Rect2d> held;
-    if (state_ == State::tracking && doubt && update.value().ok && held_frames_ < config_.hold_frames) {
-      held = tracker_->hold();
+    // While searching with a detector, the tracker is held for as long as its cues doubt it (the
+    // detector finds the target again; a tracker left to run would learn the cover and re-acquire
+    // it), and coasts only within the first hold_frames.
+    const bool may_hold = state_ == State::tracking ? held_frames_ < config_.hold_frames
+                                                    : state_ == State::searching && detector_.has_model();
+    if (config_.hold_frames > 0 && doubt && update.value().ok && may_hold) {
+      held = tracker_->hold(held_frames_ < config_.hold_frames);
     }
     if (held) {
       ++held_frames_;

@@ -66,10 +66,10 @@ std::optional<cv::Rect2d> Tracker::rescale(double factor) {
   return finite(box) ? std::optional<cv::Rect2d>{clip_to_image(box, frame_size_)} : std::nullopt;
 }
 
-std::optional<cv::Rect2d> Tracker::hold() {
+std::optional<cv::Rect2d> Tracker::hold(bool coast) {
   if (!holdable() || !learning_pending_) return std::nullopt;
   learning_pending_ = false;
-  const cv::Rect2d box = do_hold();
+  const cv::Rect2d box = do_hold(coast);
   return finite(box) ? std::optional<cv::Rect2d>{clip_to_image(box, frame_size_)} : std::nullopt;
 }
 

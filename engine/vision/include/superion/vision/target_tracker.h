@@ -76,7 +76,8 @@ struct TargetTrackerConfig {
   // holds (Tracker::hold): it drops the frame's estimate and learning and coasts at its predicted
   // motion, for at most this many frames in a row; after them its estimate is taken again. Without
   // a detector, and off the image border, the held box is the frame's tracked box; with one, or at
-  // the border (the border rule), the frame is lost and searched as before, the tracker held. Only
+  // the border (the border rule), the frame is lost and searched as before, the tracker held. While
+  // a textured target is searched for, the tracker is held as long as its cues doubt it. Only
   // trackers that can hold (our KCF); 0 = off. [0, 1000] (docs/vision.md, "The occlusion hold")
   int hold_frames = 8;
   int redetect_interval_frames = 150;  // forced detection every N tracked frames (drift); 0 = off, [0, 1e6]

@@ -66,11 +66,11 @@ class Tracker {
   std::optional<cv::Rect2d> rescale(double factor);
   // Undoes the last estimate (between estimate() and learn()), for a frame on which the target is
   // hidden: the tracker goes back to the box it had before that frame, moved on by its predicted
-  // motion if it predicts one (our KCF's motion_prediction), and the pending learning is dropped.
-  // The box held (clipped to the frame), or nullopt (and nothing changes) when the tracker cannot
-  // (holdable() false) or no learning is pending.
+  // motion if `coast` and it predicts one (our KCF's motion_prediction), and the pending learning
+  // is dropped. The box held (clipped to the frame), or nullopt (and nothing changes) when the
+  // tracker cannot (holdable() false) or no learning is pending.
   [[nodiscard]] virtual bool holdable() const { return false; }
-  std::optional<cv::Rect2d> hold();
+  std::optional<cv::Rect2d> hold(bool coast = true);
 
  protected:
   enum class Input { gray8, bgr8 };
@@ -86,7 +86,7 @@ class Tracker {
   // rescale()'s work: the new box (frame px, not yet clipped). Called only when rescalable().
   virtual cv::Rect2d do_rescale(double /*factor*/) { return {}; }
   // hold()'s work: the state before the last estimate, and the box of it (frame px).
-  virtual cv::Rect2d do_hold() { return {}; }
+  virtual cv::Rect2d do_hold(bool /*coast*/) { return {}; }
   virtual void do_reset() = 0;
 
  private:
