@@ -623,9 +623,17 @@ TEST(Dat, ALongCoverIsNotReacquiredAndTheTargetIsDetectedWhenItShowsAgain) {
       const TrackFrame r = dat.process(k <= 10 ? testing::paste(background, target, at(k)) : frame);
       if (k > 10 && r.has_target()) ++tracked_on_the_cover;
     }
+    if (hold_frames > 0) {
+      // The servo's appearance update would take the cover for the target: refused while held.
+      const Status refused = dat.update_model(
+          testing::paste(testing::paste(background, target, at(30)), cover, at(30) - cv::Point{12, 12}),
+          Scene::box(at(30)));
+      EXPECT_NE(refused.message().find("the tracker holds"), std::string::npos) << refused.message();
+    }
     const TrackFrame shown = dat.process(testing::paste(background, target, at(31)));
     if (hold_frames > 0) {
       EXPECT_EQ(tracked_on_the_cover, 0);
+      EXPECT_TRUE(dat.update_model(testing::paste(background, target, at(31)), Scene::box(at(31))).is_ok());
       EXPECT_EQ(shown.mode, TrackMode::detect) << shown.note;
       EXPECT_GT(iou(shown.box, Scene::box(at(31))), 0.9);
     } else {

@@ -454,6 +454,9 @@ void TargetTracker::update_confidence_mean(float confidence) {
 
 Status TargetTracker::update_model(const cv::Mat& frame, const cv::Rect2d& roi) {
   if (!started()) return Status::error("no target to update: call start() first");
+  if (held_frames_ > 0) {
+    return Status::error("the tracker holds its box (its cues doubt it: the target covered?); the current model is kept");
+  }
   Result<TargetModel> model = build_target_model(frame, roi, config_.model);
   if (!model) return model.status();
   if (!model.value().quality.textured && model_->quality.textured) {

@@ -173,7 +173,8 @@ class TargetTracker {
 
   // Appearance update (servoing asks for it when the image error is small): the model is rebuilt
   // from `roi` on `frame`; the tracker keeps running. Refused (old model kept) when the new ROI is
-  // unusable or textureless while the current model is textured.
+  // unusable or textureless while the current model is textured, and while the tracker's cues
+  // doubt its box (the tracker holds: the target is likely covered, and its box shows the cover).
   Status update_model(const cv::Mat& frame, const cv::Rect2d& roi);
 
   void reset();
