@@ -174,6 +174,7 @@ TrackFrame TargetTracker::process(const cv::Mat& frame) {
     result.note = "frame size changed; searching";
     frame_size_ = frame.size();
     tracker_->reset();
+    held_frames_ = 0;
     state_ = State::searching;
   }
   return finish(step(frame, std::move(result)));
