@@ -99,6 +99,7 @@ class Kcf final : public Tracker {
     held_centre_ = centre_;
     held_scale_ = scale_;
     held_velocity_ = velocity_;
+    held_log_factors_ = log_factors_;
     const Sample z = features(frame, clamp_to(frame, centre_ + config_.motion_prediction * velocity_));
     cv::Mat response;
     if (background_aware()) {
@@ -167,6 +168,7 @@ class Kcf final : public Tracker {
     learn_frame_.release();
     scale_ = held_scale_;
     velocity_ = held_velocity_;
+    log_factors_ = held_log_factors_;  // the colour scale rescue's history without the frame
     return box();
   }
   // The box of the current centre and scale (frame px, pixel-centre centre).
@@ -317,6 +319,7 @@ class Kcf final : public Tracker {
   cv::Mat likelihood_, likelihood_integral_, merged_;  // reused buffers
   cv::Mat learn_frame_;  // the estimated frame until do_learn
   std::vector<double> log_factors_;  // the colour scale rescue's last factors, log
+  std::vector<double> held_log_factors_;  // before the last estimate (hold)
 };
 
 }  // namespace
