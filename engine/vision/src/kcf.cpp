@@ -95,8 +95,7 @@ class Kcf final : public Tracker {
     // 1. Detection (eq. 22): the response over all cyclic shifts of the window at the last
     //    position, f(z) = F^-1(F(k^{xz}) . alpha^) (kernelized) or F^-1(sum_c conj(g^_c) . z^_c)
     //    (background-aware), and its peak, refined below a cell.
-    const cv::Point2d previous = centre_;
-    held_centre_ = centre_;
+    held_centre_ = centre_;  // also the previous position, for the velocity
     held_scale_ = scale_;
     held_velocity_ = velocity_;
     held_log_factors_ = log_factors_;
@@ -136,7 +135,7 @@ class Kcf final : public Tracker {
     const double px_per_cell_x = config_.cell_size_px * z.window.width / patch_size_.width;
     const double px_per_cell_y = config_.cell_size_px * z.window.height / patch_size_.height;
     centre_ = clamp_to(frame, {z.centre.x + peak.shift.x * px_per_cell_x, z.centre.y + peak.shift.y * px_per_cell_y});
-    velocity_ += config_.velocity_rate * ((centre_ - previous) - velocity_);
+    velocity_ += config_.velocity_rate * ((centre_ - held_centre_) - velocity_);
 
     // 2. Scale (DSST) at the new position, and the colour model's rescue for a target that
     //    changes its shape.

@@ -15,6 +15,12 @@ bool finite(const cv::Rect2d& r) {
   return std::isfinite(r.x) && std::isfinite(r.y) && std::isfinite(r.width) && std::isfinite(r.height);
 }
 
+// A box a tracker changed outside its estimate (rescale, hold), clipped to the frame; nothing
+// when it is not finite.
+std::optional<cv::Rect2d> clipped_or_none(const cv::Rect2d& box, const cv::Size& frame) {
+  return finite(box) ? std::optional<cv::Rect2d>{clip_to_image(box, frame)} : std::nullopt;
+}
+
 }  // namespace
 
 Result<cv::Mat> Tracker::prepare(const cv::Mat& frame) const {
@@ -62,15 +68,13 @@ Status Tracker::learn() {
 
 std::optional<cv::Rect2d> Tracker::rescale(double factor) {
   if (!rescalable() || !learning_pending_ || !std::isfinite(factor) || !(factor > 0.0)) return std::nullopt;
-  const cv::Rect2d box = do_rescale(factor);
-  return finite(box) ? std::optional<cv::Rect2d>{clip_to_image(box, frame_size_)} : std::nullopt;
+  return clipped_or_none(do_rescale(factor), frame_size_);
 }
 
 std::optional<cv::Rect2d> Tracker::hold(bool coast) {
   if (!holdable() || !learning_pending_) return std::nullopt;
   learning_pending_ = false;
-  const cv::Rect2d box = do_hold(coast);
-  return finite(box) ? std::optional<cv::Rect2d>{clip_to_image(box, frame_size_)} : std::nullopt;
+  return clipped_or_none(do_hold(coast), frame_size_);
 }
 
 Result<TrackerUpdate> Tracker::estimate(const cv::Mat& frame) {
