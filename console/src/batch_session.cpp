@@ -42,6 +42,7 @@ const char* track_mode_name(msg::TrackMode m) {
     case msg::TrackMode::detect: return "detect";
     case msg::TrackMode::track: return "track";
     case msg::TrackMode::lost: return "lost";
+    case msg::TrackMode::hold: return "hold";
   }
   return "?";
 }

@@ -21,6 +21,7 @@ const char* mode_name(msg::TrackMode m) {
     case msg::TrackMode::detect: return "D";
     case msg::TrackMode::track: return "T";
     case msg::TrackMode::lost: return "LOST";
+    case msg::TrackMode::hold: return "HOLD";
   }
   return "?";
 }

@@ -2,6 +2,7 @@
 uint8 MODE_DETECT=0
 uint8 MODE_TRACK=1
 uint8 MODE_LOST=2
+uint8 MODE_HOLD=3              # box predicted, target not seen on this frame (a cover), bounded
 
 std_msgs/Header header        # stamp: the stamp of the frame this was computed on
 uint8 mode                    # MODE_*

@@ -499,7 +499,7 @@ TEST_F(EvalTrack, JsonHasCurvesConsistentWithTheScoresAndKeepsItsShape) {
   ASSERT_TRUE(one.is_object());
   EXPECT_EQ(one.find("runs"), nullptr);
   for (const char* key : {"sequence", "tracker", "frames", "scored_frames", "success_auc", "precision_20px", "fps",
-                          "cpu_fps", "detections", "lost_frames"}) {
+                          "cpu_fps", "detections", "lost_frames", "held_frames"}) {
     EXPECT_NE(one.find(key), nullptr) << key;
   }
   EXPECT_EQ(one.find("sequence")->as_string(), "synthetic");

@@ -107,6 +107,19 @@ TEST_F(BatchSessionTest, CompleteOnceEveryAuvStateHasArrived) {
   EXPECT_TRUE(any(lines, "\"auv_link\":\"up\""));
 }
 
+TEST_F(BatchSessionTest, AHeldTrackIsReportedAsHeldNotTracked) {
+  publish_auv_states();
+  msg::TrackState t;
+  t.mode = msg::TrackMode::hold;  // the engine's box is predicted over a cover
+  t.box = {103, 81, 64, 48};
+  t.image_width = 640;
+  t.image_height = 480;
+  client.publish(t);
+  const auto lines = run("");
+  EXPECT_TRUE(any(lines, "\"event\":\"status\"", "\"mode\":\"hold\""));
+  EXPECT_FALSE(any(lines, "\"event\":\"status\"", "\"mode\":\"track\""));
+}
+
 TEST_F(BatchSessionTest, GraspConfirmationNeedsTheSecondAnswer) {
   client.set_responder(engine_like_responder("engine-h"));
   msg::Heartbeat h;

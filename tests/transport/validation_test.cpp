@@ -127,10 +127,12 @@ TEST(TrackStateValidation, ValidStatePasses) {
 
 TEST(TrackStateValidation, UnknownModeIsRejected) {
   msg::TrackState s = tracking_state();
-  s.mode = static_cast<msg::TrackMode>(3);
+  s.mode = msg::TrackMode::hold;
+  EXPECT_TRUE(validate(s));
+  s.mode = static_cast<msg::TrackMode>(4);
   const Status st = validate(s);
   ASSERT_FALSE(st);
-  EXPECT_THAT(st.message(), HasSubstr("mode 3 is unknown"));
+  EXPECT_THAT(st.message(), HasSubstr("mode 4 is unknown"));
 }
 
 TEST(TrackStateValidation, NonFiniteCornerWhenTrackingIsRejected) {
@@ -141,6 +143,8 @@ TEST(TrackStateValidation, NonFiniteCornerWhenTrackingIsRejected) {
   EXPECT_THAT(st.message(), HasSubstr("corner is not finite"));
 
   s.mode = msg::TrackMode::detect;
+  EXPECT_FALSE(validate(s));
+  s.mode = msg::TrackMode::hold;  // a held box is a box: its corners must be finite too
   EXPECT_FALSE(validate(s));
 }
 

@@ -563,7 +563,7 @@ TEST(Dat, APhogFalseAlarmOfALaggingScaleIsUndoneByTheTrackersSize) {
 // follows the cover. Both are on the target after the cover here (least IoU 0.98 and 0.97); on the
 // evaluator's copies the learnt cover costs frames after it too (docs/vision.md).
 struct CoverRun {
-  int held = 0;               // frames with the hold's note
+  int held = 0;               // frames in mode hold, each with the hold's note (-1: a hold without it)
   double covered_iou = 0.0;   // mean over the covered frames
   double after_iou = 1.0;     // the least over the 10 frames after
 };
@@ -583,7 +583,9 @@ CoverRun track_through_a_cover(int hold_frames) {
     const bool covered = k > 10 && k <= 16;
     if (covered) frame = testing::paste(frame, cover, at(k) - cv::Point{12, 12});
     const TrackFrame r = dat.process(frame);
-    if (r.note.find("the tracker holds") != std::string::npos) ++run.held;
+    const bool noted = r.note.find("the tracker holds") != std::string::npos;
+    if (noted != (r.mode == TrackMode::hold)) return {-1, 0.0, 0.0};
+    if (noted) ++run.held;
     const double overlap = r.has_target() ? iou(r.box, Scene::box(at(k))) : 0.0;
     if (covered) run.covered_iou += overlap / 6.0;
     if (k > 16) run.after_iou = std::min(run.after_iou, overlap);
@@ -593,7 +595,8 @@ CoverRun track_through_a_cover(int hold_frames) {
 
 TEST(Dat, ACoveredTargetIsHeldNotFollowedAndTrackedWhenItShowsAgain) {
   const CoverRun held = track_through_a_cover(8), followed = track_through_a_cover(0);
-  ASSERT_GE(held.held, 0) << "start refused";
+  ASSERT_GE(held.held, 0) << "start refused, or a held frame not in mode hold";
+  ASSERT_GE(followed.held, 0);
   EXPECT_GE(held.held, 5);  // of the 6 covered frames
   EXPECT_EQ(followed.held, 0);
   EXPECT_GT(held.covered_iou, 0.8);
@@ -646,9 +649,11 @@ TEST(Dat, ModeNamesMatchTheWire) {
   EXPECT_EQ(to_string(TrackMode::detect), "detect");
   EXPECT_EQ(to_string(TrackMode::track), "track");
   EXPECT_EQ(to_string(TrackMode::lost), "lost");
+  EXPECT_EQ(to_string(TrackMode::hold), "hold");
   EXPECT_EQ(static_cast<int>(TrackMode::detect), 0);
   EXPECT_EQ(static_cast<int>(TrackMode::track), 1);
   EXPECT_EQ(static_cast<int>(TrackMode::lost), 2);
+  EXPECT_EQ(static_cast<int>(TrackMode::hold), 3);
 }
 
 }  // namespace

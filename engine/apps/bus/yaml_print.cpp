@@ -52,6 +52,7 @@ const char* name(msg::TrackMode m) {
     case msg::TrackMode::detect: return "DETECT";
     case msg::TrackMode::track: return "TRACK";
     case msg::TrackMode::lost: return "LOST";
+    case msg::TrackMode::hold: return "HOLD";
   }
   return "?";
 }

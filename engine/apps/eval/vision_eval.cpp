@@ -168,6 +168,7 @@ class Method {
   virtual std::optional<cv::Rect2d> step(const cv::Mat& frame) = 0;  // nullopt: no box this frame
   int detections = 0;
   int lost_frames = 0;
+  int held_frames = 0;  // DAT's boxes predicted over a cover (mode hold), scored as boxes
 };
 
 class PlainTracker final : public Method {
@@ -205,6 +206,7 @@ class Dat final : public Method {
       ++lost_frames;
       return std::nullopt;
     }
+    if (result.mode == vision::TrackMode::hold) ++held_frames;
     return result.box;
   }
 
@@ -331,6 +333,7 @@ struct TrackRun {
   double time_ms = 0.0;
   int detections = 0;
   int lost_frames = 0;
+  int held_frames = 0;
   std::vector<double> success_curve;    // thresholds 0, 0.05, ..., 1; its mean is success_auc
   std::vector<double> precision_curve;  // 0, 1, ..., 50 px; element 20 is precision_20px
   std::vector<std::optional<cv::Rect2d>> boxes;  // per frame from start_frame, 0-based; nullopt: none
@@ -382,6 +385,7 @@ TrackRun run_tracker(const Sequence& seq, const std::string& name, std::size_t s
   run.cpu_fps = cpu_ms > 0.0 ? 1000.0 * double(run.frames) / cpu_ms : 0.0;
   run.detections = method->detections;
   run.lost_frames = method->lost_frames;
+  run.held_frames = method->held_frames;
   return run;
 }
 
@@ -480,6 +484,7 @@ JsonObject run_json(const Sequence& seq, const TrackerResult& result) {
       .num("cpu_fps", run.cpu_fps, 1)
       .integer("detections", run.detections)
       .integer("lost_frames", run.lost_frames)
+      .integer("held_frames", run.held_frames)
       .add("success_curve", curve_json(run.success_curve))
       .add("precision_curve", curve_json(run.precision_curve));
   if (!seq.degrade.empty()) o.str("degrade", seq.degrade.spec());
@@ -581,11 +586,12 @@ void run_track(const TrackArgs& args) {
     std::cout << std::left << std::setw(18) << "tracker" << std::right << std::setw(12) << "success_auc"
               << std::setw(12) << "prec@20px" << std::setw(10) << "fps" << std::setw(10) << "cpu_fps"
               << std::setw(12) << "detections"
-              << std::setw(8) << "lost" << "\n";
+              << std::setw(8) << "lost" << std::setw(8) << "held" << "\n";
     for (const TrackRun& r : runs) {
       std::cout << std::left << std::setw(18) << r.tracker << std::right << std::fixed << std::setprecision(3)
                 << std::setw(12) << r.success_auc << std::setw(12) << r.precision_20px << std::setprecision(1)
-                << std::setw(10) << r.fps << std::setw(10) << r.cpu_fps << std::setw(12) << r.detections << std::setw(8) << r.lost_frames << "\n";
+                << std::setw(10) << r.fps << std::setw(10) << r.cpu_fps << std::setw(12) << r.detections << std::setw(8) << r.lost_frames
+                << std::setw(8) << r.held_frames << "\n";
     }
     if (args.tre) {
       std::string starts;

@@ -169,7 +169,7 @@ struct AuvPipeline::Impl {
     while (!frames.empty() && static_cast<double>(stamp - frames.front().stamp_ns) * 1e-9 > cfg.frame_buffer_s) frames.pop_front();
     if (tracker.started()) {
       const vision::TrackFrame tf = tracker.process(bgr);
-      if (!tf.note.empty() && !tf.has_target()) spdlog::debug("DAT: {}", tf.note);
+      if (!tf.note.empty() && (!tf.has_target() || tf.mode == vision::TrackMode::hold)) spdlog::debug("DAT: {}", tf.note);
       if (!tf.has_target()) ibvs.notify_target_lost();
       last_track = tf;
       last_track_stamp_ns = stamp;

@@ -4,6 +4,11 @@
 
 namespace superion::runtime {
 
+static_assert(static_cast<int>(vision::TrackMode::hold) == static_cast<int>(msg::TrackMode::hold) &&
+                  static_cast<int>(vision::TrackMode::lost) == static_cast<int>(msg::TrackMode::lost) &&
+                  static_cast<int>(vision::TrackMode::track) == static_cast<int>(msg::TrackMode::track),
+              "the tracker's modes go on the wire by value");
+
 msg::TrackState to_track_state(const vision::TrackFrame& f, const msg::Header& header) {
   msg::TrackState s;
   s.header = header;

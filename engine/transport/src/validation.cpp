@@ -142,7 +142,7 @@ Status validate(const msg::Range& range) {
 
 Status validate(const msg::TrackState& state) {
   if (Status s = check_stamp(state.header); !s) return s;
-  if (static_cast<int>(state.mode) > static_cast<int>(msg::TrackMode::lost)) {
+  if (static_cast<int>(state.mode) > static_cast<int>(msg::TrackMode::hold)) {
     return Status::error("track state: mode " + to_s(static_cast<int>(state.mode)) + " is unknown");
   }
   if (state.mode != msg::TrackMode::lost) {

@@ -49,6 +49,7 @@ std::string_view to_string(TrackMode mode) {
     case TrackMode::detect: return "detect";
     case TrackMode::track: return "track";
     case TrackMode::lost: return "lost";
+    case TrackMode::hold: return "hold";
   }
   return "unknown";
 }
@@ -221,7 +222,7 @@ TrackFrame TargetTracker::step(const cv::Mat& frame, TrackFrame result) {
       ++held_frames_;
       const bool at_border = config_.lose_at_border && touches_border(*held, frame_size_, config_.border_margin_px);
       if (!detector_.has_model() && !at_border) {
-        result.mode = TrackMode::track;
+        result.mode = TrackMode::hold;
         set_box(result, *held);
         append_note(result, "the tracker holds (" + *doubt + "), frame " + std::to_string(held_frames_) + " of " +
                                 std::to_string(config_.hold_frames) + ": coasting, not learning");

@@ -129,7 +129,8 @@ struct ImageBox {
   friend bool operator==(const ImageBox&, const ImageBox&) = default;
 };
 
-enum class TrackMode : std::uint8_t { detect = 0, track = 1, lost = 2 };
+// hold: the box is predicted, the target not seen on this frame (a cover), for a bounded time.
+enum class TrackMode : std::uint8_t { detect = 0, track = 1, lost = 2, hold = 3 };
 
 struct TrackState {
   Header header;  // stamp: the stamp of the frame this was computed on

@@ -31,8 +31,10 @@
 
 namespace superion::vision {
 
-// Same values as the wire type TrackState's mode.
-enum class TrackMode : std::uint8_t { detect = 0, track = 1, lost = 2 };
+// Same values as the wire type TrackState's mode. hold: the target was tracked but is not seen on
+// this frame (the tracker's cues doubt it, a cover); the box is the last one moved on by the
+// predicted motion, for at most TargetTrackerConfig::hold_frames frames.
+enum class TrackMode : std::uint8_t { detect = 0, track = 1, lost = 2, hold = 3 };
 std::string_view to_string(TrackMode mode);
 
 struct TargetTrackerConfig {
