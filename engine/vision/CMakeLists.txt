@@ -6,6 +6,7 @@ add_library(superion_vision STATIC
   src/background_aware_filter.cpp
   src/baseline_detector.cpp
   src/color_histogram.cpp
+  src/colour_search.cpp
   src/correlation.cpp
   src/descriptor_index.cpp
   src/detector.cpp

@@ -53,6 +53,8 @@ TEST(EngineConfig, OutOfRangeValuesNameTheKey) {
   EXPECT_THAT(error_of("auv: {dat: {phog_loss_threshold: 7}}\n"), HasSubstr("auv.dat.phog_loss_threshold"));
   EXPECT_THAT(error_of("auv: {dat: {phog_rescale_factor: 3}}\n"), HasSubstr("auv.dat.phog_rescale_factor"));
   EXPECT_THAT(error_of("auv: {dat: {hold_frames: -1}}\n"), HasSubstr("auv.dat.hold_frames"));
+  EXPECT_THAT(error_of("auv: {dat: {colour_min_ratio: 0}}\n"), HasSubstr("auv.dat.colour_min_ratio"));
+  EXPECT_THAT(error_of("auv: {dat: {colour_search: maybe}}\n"), HasSubstr("auv.dat.colour_search"));
   EXPECT_THAT(error_of("auv: {camera: {source: usb}}\n"), HasSubstr("auv.camera.source"));
   EXPECT_THAT(error_of("auv: {camera: {source: folder, folder: /nonexistent/frames}}\n"), HasSubstr("auv.camera.folder: '/nonexistent/frames' is not a folder"));
   EXPECT_THAT(error_of("auv: {preview: {jpeg_quality: 0}}\n"), HasSubstr("auv.preview.jpeg_quality"));

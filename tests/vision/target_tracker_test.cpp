@@ -399,6 +399,9 @@ TEST(Dat, ValidateNamesTheKey) {
   c.hold_frames = -1;
   EXPECT_NE(message(c).find("dat.hold_frames"), std::string::npos);
   c = TargetTrackerConfig{};
+  c.colour_min_ratio = 1.5;
+  EXPECT_NE(message(c).find("dat.colour_min_ratio"), std::string::npos);
+  c = TargetTrackerConfig{};
   c.detector.min_inliers = 2;
   EXPECT_NE(message(c).find("dat.detector.min_inliers"), std::string::npos);
   c = TargetTrackerConfig{};
@@ -643,6 +646,72 @@ TEST(Dat, ALongCoverIsNotReacquiredAndTheTargetIsDetectedWhenItShowsAgain) {
       EXPECT_GE(tracked_on_the_cover, 5);  // re-acquired on the cover
     }
   }
+}
+
+// A textureless target (no detector) of its own colour, an orange shaded disc on a grey textured
+// background, leaves the view on the left and is out of it for 20 frames, then shows again
+// elsewhere (the vehicle turned). Without the colour search the tracker, left at the edge where it
+// lost the target, never finds it again; with it the target is found on the frames it shows, and
+// nothing is found while it is out of view.
+struct OutOfViewRun {
+  int lost_while_out = -1;  // of the 20 frames out of view
+  int found_within = -1;    // frames after showing again until a box with IoU > 0.5 (-1: never)
+  double last_iou = 0.0;    // on the last frame
+};
+OutOfViewRun track_a_textureless_target_out_of_view(bool colour_search) {
+  cv::Mat grey;
+  cv::cvtColor(testing::textured_image({480, 360}, 61), grey, cv::COLOR_BGR2GRAY);
+  grey.convertTo(grey, CV_8U, 0.35, 80.0);  // a low-contrast seabed
+  cv::Mat background;
+  cv::cvtColor(grey, background, cv::COLOR_GRAY2BGR);
+  cv::Mat target(64, 64, CV_8UC3, cv::Scalar::all(0));
+  cv::Mat mask(64, 64, CV_8U, cv::Scalar(0));
+  for (int r = 30; r > 0; r -= 2) {  // shaded: brighter to the centre
+    cv::circle(target, {32, 32}, r, cv::Scalar(20, 120 + 3 * (30 - r), 230), cv::FILLED, cv::LINE_AA);
+  }
+  cv::circle(mask, {32, 32}, 30, cv::Scalar(255), cv::FILLED);
+  const auto frame_at = [&](cv::Point at) {
+    cv::Mat f = background.clone();
+    const cv::Rect inside = cv::Rect{at, target.size()} & cv::Rect{0, 0, f.cols, f.rows};
+    if (inside.area() > 0) {
+      const cv::Rect from{inside.tl() - at, inside.size()};
+      target(from).copyTo(f(inside), mask(from));
+    }
+    return f;
+  };
+  const auto box_at = [](cv::Point at) { return cv::Rect2d{double(at.x), double(at.y), 64, 64}; };
+  TargetTrackerConfig c;
+  c.model.min_keypoints = 100000;  // no detector
+  c.colour_search = colour_search;
+  TargetTracker dat(c);
+  OutOfViewRun run;
+  if (!dat.start(frame_at({100, 120}), box_at({100, 120})).is_ok() || dat.model_quality().textured) return run;
+  run.lost_while_out = 0;
+  for (int k = 1; k <= 16; ++k) (void)dat.process(frame_at({100 - 8 * k, 120 + k}));  // out by frame 16
+  for (int k = 0; k < 20; ++k) {
+    if (dat.process(background).mode == TrackMode::lost) ++run.lost_while_out;
+  }
+  const cv::Point there{300, 220};
+  for (int k = 0; k < 10; ++k) {
+    const cv::Point at = there + cv::Point{-2 * k, -k};
+    const TrackFrame r = dat.process(frame_at(at));
+    const double overlap = r.has_target() ? iou(r.box, box_at(at)) : 0.0;
+    if (run.found_within < 0 && overlap > 0.5) run.found_within = k;
+    run.last_iou = overlap;
+  }
+  return run;
+}
+
+TEST(Dat, ATexturelessTargetThatLeftTheViewIsFoundAgainByItsColours) {
+  const OutOfViewRun searched = track_a_textureless_target_out_of_view(true);
+  const OutOfViewRun unsearched = track_a_textureless_target_out_of_view(false);
+  ASSERT_GE(searched.lost_while_out, 0) << "start refused, or the target is textured";
+  EXPECT_EQ(searched.lost_while_out, 20);  // nothing of its colours to find meanwhile
+  EXPECT_EQ(unsearched.lost_while_out, 20);
+  EXPECT_GE(searched.found_within, 0);
+  EXPECT_LE(searched.found_within, 2);
+  EXPECT_GT(searched.last_iou, 0.7);
+  EXPECT_EQ(unsearched.found_within, -1);
 }
 
 TEST(Dat, ModeNamesMatchTheWire) {

@@ -155,7 +155,9 @@ struct AuvPipeline::Impl {
     track_writer.write(to_track_state(started.value(), header(frame->stamp_ns, "camera")));
     const auto q = tracker.model_quality();
     ctx.ack(c, true, q.textured ? cv::format("target model: %d keypoints", q.keypoints)
-                                : std::string{"target accepted for tracking, but textureless: it cannot be re-detected"});
+                                : std::string{cfg.dat.colour_search
+                                                  ? "target accepted for tracking, but textureless: if lost, it is searched for by its colours only"
+                                                  : "target accepted for tracking, but textureless: it cannot be re-detected"});
   }
 
   // A frame: DAT's estimate, then at once the IBVS step and its velocity command (the latency that

@@ -167,7 +167,7 @@ vision::TargetTrackerConfig parse_dat(const YAML::Node& n, const std::string& so
   if (!n) return c;
   const std::string p = "auv.dat";
   check_keys(n, source, p, {"tracker", "phog_loss_threshold", "phog_min_cell_px", "lose_at_border", "border_margin_px",
-                            "phog_rescale_factor", "hold_frames", "redetect_interval_frames", "reacquire_by_tracker", "working_scale", "max_features",
+                            "phog_rescale_factor", "hold_frames", "colour_search", "colour_min_ratio", "redetect_interval_frames", "reacquire_by_tracker", "working_scale", "max_features",
                             "ratio", "ransac_threshold_px", "min_inliers"});
   c.tracker = get<std::string>(n, "tracker", c.tracker, source, p);
   c.phog_loss_threshold = get<double>(n, "phog_loss_threshold", c.phog_loss_threshold, source, p);
@@ -176,6 +176,8 @@ vision::TargetTrackerConfig parse_dat(const YAML::Node& n, const std::string& so
   c.border_margin_px = get<double>(n, "border_margin_px", c.border_margin_px, source, p);
   c.phog_rescale_factor = get<double>(n, "phog_rescale_factor", c.phog_rescale_factor, source, p);
   c.hold_frames = get<int>(n, "hold_frames", c.hold_frames, source, p);
+  c.colour_search = get<bool>(n, "colour_search", c.colour_search, source, p);
+  c.colour_min_ratio = get<double>(n, "colour_min_ratio", c.colour_min_ratio, source, p);
   c.redetect_interval_frames = get<int>(n, "redetect_interval_frames", c.redetect_interval_frames, source, p);
   c.reacquire_by_tracker = get<bool>(n, "reacquire_by_tracker", c.reacquire_by_tracker, source, p);
   c.detector.working_scale = get<double>(n, "working_scale", c.detector.working_scale, source, p);

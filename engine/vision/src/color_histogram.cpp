@@ -41,7 +41,8 @@ void ColorHistogram::bin_indices(const cv::Mat& patch, cv::Mat& out) const {
   }
 }
 
-void ColorHistogram::learn(const cv::Mat& patch, const cv::Rect2d& target, double rate, double inner_padding) {
+void ColorHistogram::learn(const cv::Mat& patch, const cv::Rect2d& target, double rate, double inner_padding,
+                           double background_grow) {
   bin_indices(patch, indices_);
   const int n = bin_count(patch.channels());
   fg_counts_.assign(std::size_t(n), 0.0f);
@@ -53,7 +54,7 @@ void ColorHistogram::learn(const cv::Mat& patch, const cv::Rect2d& target, doubl
   const double shrink = inner_padding * mean_side;
   const cv::Point2d c{target.x + 0.5 * target.width, target.y + 0.5 * target.height};
   const double fw = std::max(1.0, target.width - shrink), fh = std::max(1.0, target.height - shrink);
-  const double bw = target.width + mean_side, bh = target.height + mean_side;
+  const double bw = target.width + background_grow * mean_side, bh = target.height + background_grow * mean_side;
   const auto [fx0, fx1] = pixel_span(c.x - 0.5 * fw, fw, patch.cols);
   const auto [fy0, fy1] = pixel_span(c.y - 0.5 * fh, fh, patch.rows);
   const auto [tx0, tx1] = pixel_span(target.x, target.width, patch.cols);

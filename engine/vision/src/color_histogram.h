@@ -18,10 +18,12 @@ class ColorHistogram {
   // Learns from `patch` (8-bit BGR or grey) with the target box `target` (patch px, edge
   // coordinates as a cv::Rect's: pixel i spans [i, i + 1)): the foreground histogram from the target
   // box shrunk by `inner_padding` x (w + h) / 2 on each axis (in total, centred), the background
-  // from the box grown by (w + h) / 2 on each axis (clipped to the patch) minus the target box. Each is normalised to
+  // from the box grown by `background_grow` x (w + h) / 2 on each axis (clipped to the patch; a
+  // large factor: the whole patch) minus the target box. Each is normalised to
   // sum 1 (relative frequencies) and interpolated into the model with `rate` (the first call, or
   // a change of channels, takes it as it is).
-  void learn(const cv::Mat& patch, const cv::Rect2d& target, double rate, double inner_padding = kInnerPadding);
+  void learn(const cv::Mat& patch, const cv::Rect2d& target, double rate, double inner_padding = kInnerPadding,
+             double background_grow = 1.0);
 
   // Per-pixel foreground likelihood P(O | colour) = fg / (fg + bg) of `patch` (CV_32F, 0 where the
   // colour was seen in neither region). Needs a learnt model of the patch's channel count.

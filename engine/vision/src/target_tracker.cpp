@@ -6,9 +6,11 @@
 #include <cstdlib>
 #include <stdexcept>
 
+#include "colour_search.h"
 #include "config_check.h"
 #include "superion/vision/frame.h"
 #include "superion/vision/phog.h"
+#include "superion/vision/track_metrics.h"
 
 namespace superion::vision {
 namespace {
@@ -78,6 +80,7 @@ void TargetTrackerConfig::validate(std::string_view prefix) const {
   detail::require_in_range(prefix, "phog_rescale_factor", phog_rescale_factor, 1.0, 2.0);
   detail::require_in_range(prefix, "hold_frames", hold_frames, 0, 1000);
   detail::require_in_range(prefix, "redetect_interval_frames", redetect_interval_frames, 0, 1'000'000);
+  detail::require_above(prefix, "colour_min_ratio", colour_min_ratio, 0.0, 1.0);
 }
 
 TargetTracker::TargetTracker(TargetTrackerConfig config)
@@ -95,6 +98,7 @@ void TargetTracker::reset() {
   ready_job_.reset();
   ++generation_;
   tracker_->reset();
+  colour_.reset();
   state_ = State::idle;
   frame_size_ = {};
   frames_since_detection_ = 0;
@@ -116,7 +120,13 @@ Result<TrackFrame> TargetTracker::start(const cv::Mat& frame, const cv::Rect2d& 
     if (Status s = detector.set_model(model.value()); !s) return s;
   } else {
     append_note(result, "textureless ROI (" + std::to_string(model.value().quality.keypoints) + " SIFT keypoints, " +
-                            std::to_string(config_.model.min_keypoints) + " needed): tracking only, no re-detection");
+                            std::to_string(config_.model.min_keypoints) + " needed): no re-detection" +
+                            (config_.colour_search ? "; if lost, a search by its colours" : ""));
+  }
+  std::unique_ptr<detail::ColourSearch> colour;
+  if (config_.colour_search && !model.value().quality.textured) {
+    colour = std::make_unique<detail::ColourSearch>();
+    if (!colour->learn(frame, model.value().roi)) colour.reset();  // an ROI of the whole frame
   }
   std::shared_ptr<Detector> job_detector;
   if (config_.hand_out_redetections && model.value().quality.textured) {
@@ -130,6 +140,8 @@ Result<TrackFrame> TargetTracker::start(const cv::Mat& frame, const cv::Rect2d& 
   tracker_ = std::move(tracker);
   detector_ = std::move(detector);
   job_detector_ = std::move(job_detector);
+  colour_ = std::move(colour);
+  last_size_ = model_->roi.size();
   state_ = State::tracking;
   frame_size_ = model_->image_size;
   frames_since_detection_ = 0;
@@ -193,6 +205,7 @@ TrackFrame TargetTracker::step(const cv::Mat& frame, TrackFrame result) {
   //    and its PHOG is close to the model's.
   std::optional<std::string> cause;
   cv::Rect2d box;
+  std::optional<cv::Rect2d> tracker_box;  // where the tracker now is: its estimate, or the box it held
   if (!tracker_->initialized()) {
     cause = "no tracker running";
   } else if (const Result<TrackerUpdate> update = tracker_->estimate(frame); !update) {
@@ -201,6 +214,7 @@ TrackFrame TargetTracker::step(const cv::Mat& frame, TrackFrame result) {
     result.tracker_confidence = update.value().confidence;
     result.tracker_psr = update.value().psr;
     box = update.value().box;
+    tracker_box = box;
     // A tracked target hidden for a moment: the tracker holds instead of following and learning
     // what is in front of it. The held box is the frame's box when nothing could find the target
     // again (no detector) and it is off the border (there the border rule decides: the frame pins
@@ -219,6 +233,7 @@ TrackFrame TargetTracker::step(const cv::Mat& frame, TrackFrame result) {
       held = tracker_->hold(held_frames_ < config_.hold_frames);
     }
     if (held) {
+      tracker_box = *held;
       ++held_frames_;
       const bool at_border = config_.lose_at_border && touches_border(*held, frame_size_, config_.border_margin_px);
       if (!detector_.has_model() && !at_border) {
@@ -246,6 +261,7 @@ TrackFrame TargetTracker::step(const cv::Mat& frame, TrackFrame result) {
     if (!cause) {
       result.mode = TrackMode::track;
       set_box(result, box);
+      remember_size(box);
       update_confidence_mean(result.tracker_confidence);
       return result;
     }
@@ -270,16 +286,19 @@ TrackFrame TargetTracker::step(const cv::Mat& frame, TrackFrame result) {
       result.matches = detection.value().matches;
       append_note(result, "not found: " + detection.value().reason);
     }
-  } else {
+  } else if (!colour_) {
     append_note(result, "textureless model: no re-detection");
   }
   if (config_.reacquire_by_tracker && !cause && tracker_->initialized()) {
     state_ = State::tracking;
     result.mode = TrackMode::track;
     set_box(result, box);
+    remember_size(box);
     append_note(result, "re-acquired: the tracked box verifies again");
     update_confidence_mean(result.tracker_confidence);
+    return result;
   }
+  if (colour_ && !detector_.has_model()) search_by_colour(frame, tracker_box, result);
   return result;
 }
 
@@ -431,7 +450,13 @@ int TargetTracker::phog_levels_for(const cv::Rect2d& box) const {
 bool TargetTracker::adopt_detection(const cv::Mat& frame, const DetectionResult& detection, TrackFrame& result) {
   result.inliers = detection.inliers;
   result.matches = detection.matches;
-  if (Status s = tracker_->init(frame, detection.box); !s) {
+  if (!restart_at(frame, detection.box, result)) return false;
+  result.corners = detection.corners;  // the homography's, whose upright box the tracker took
+  return true;
+}
+
+bool TargetTracker::restart_at(const cv::Mat& frame, const cv::Rect2d& box, TrackFrame& result) {
+  if (Status s = tracker_->init(frame, box); !s) {
     state_ = State::searching;
     result.mode = TrackMode::lost;
     append_note(result, "tracker init: " + s.message());
@@ -441,10 +466,58 @@ bool TargetTracker::adopt_detection(const cv::Mat& frame, const DetectionResult&
   frames_since_detection_ = 0;
   held_frames_ = 0;
   confidence_mean_ = std::numeric_limits<double>::quiet_NaN();  // a new start for the tracker
+  remember_size(box);
   result.mode = TrackMode::detect;
-  result.corners = detection.corners;
-  result.box = detection.box;
+  set_box(result, box);
   return true;
+}
+
+void TargetTracker::remember_size(const cv::Rect2d& box) {
+  // A box along the border is clipped: the part of the target in view, not its size.
+  if (!touches_border(box, frame_size_, 0.0)) last_size_ = box.size();
+}
+
+void TargetTracker::search_by_colour(const cv::Mat& frame, const std::optional<cv::Rect2d>& tracker_box,
+                                     TrackFrame& result) {
+  const std::optional<detail::ColourSearch::Candidate> candidate = colour_->find(frame, last_size_);
+  if (!candidate) {
+    append_note(result, "colour search: no box of the target's size fits the frame");
+    return;
+  }
+  const std::string at = "at (" + std::to_string(int(std::lround(candidate->box.x))) + ", " +
+                         std::to_string(int(std::lround(candidate->box.y))) + ")";
+  const double needed = config_.colour_min_ratio * colour_->reference_contrast();
+  if (!(candidate->contrast >= needed)) {
+    append_note(result, "colour search: the best box, " + at + ", has a colour contrast " +
+                            std::to_string(candidate->contrast) + " < " + std::to_string(needed));
+    return;
+  }
+  const std::string found = "colour search: the target's colours " + at + " (contrast " +
+                            std::to_string(candidate->contrast) + ")";
+  // A tracker that can be moved keeps its model and looks there on the next frame, where its own
+  // box must pass the checks to re-acquire the target: the colour box (found at a coarse scale)
+  // only says where to look. One that is already there is left alone.
+  if (tracker_->holdable()) {
+    if (tracker_box && iou(*tracker_box, candidate->box) >= kColourAgreesIou) {
+      append_note(result, found + ", where the tracker is");
+      return;
+    }
+    if (tracker_->relocate(candidate->box)) {
+      append_note(result, found + ": the tracker looks there next");
+      return;
+    }
+  }
+  // Others restart on it, when its PHOG passes.
+  const Result<double> distance = phog_distance(frame, candidate->box);
+  if (!distance) {
+    append_note(result, found + ", but PHOG: " + distance.error());
+  } else if (distance.value() > config_.phog_loss_threshold) {
+    append_note(result, found + ", but its PHOG distance " + std::to_string(distance.value()) + " > " +
+                            std::to_string(config_.phog_loss_threshold));
+  } else if (restart_at(frame, candidate->box, result)) {
+    result.phog_distance = static_cast<float>(distance.value());
+    append_note(result, found + ", PHOG " + std::to_string(distance.value()) + ": tracker restarted");
+  }
 }
 
 void TargetTracker::update_confidence_mean(float confidence) {
@@ -478,6 +551,10 @@ Status TargetTracker::update_model(const cv::Mat& frame, const cv::Rect2d& roi) 
     job_detector_ = std::move(job_detector);
     ready_job_.reset();
     ++generation_;
+    colour_.reset();  // the detector is the way back now
+  } else if (config_.colour_search) {
+    auto colour = std::make_unique<detail::ColourSearch>();
+    if (colour->learn(frame, model.value().roi)) colour_ = std::move(colour);  // else the old colours stay
   }
   model_ = std::make_unique<TargetModel>(std::move(model.value()));
   return Status::ok();

@@ -15,7 +15,7 @@ bool finite(const cv::Rect2d& r) {
   return std::isfinite(r.x) && std::isfinite(r.y) && std::isfinite(r.width) && std::isfinite(r.height);
 }
 
-// A box a tracker changed outside its estimate (rescale, hold), clipped to the frame; nothing
+// A box a tracker changed outside its estimate (rescale, hold, relocate), clipped to the frame; nothing
 // when it is not finite.
 std::optional<cv::Rect2d> clipped_or_none(const cv::Rect2d& box, const cv::Size& frame) {
   return finite(box) ? std::optional<cv::Rect2d>{clip_to_image(box, frame)} : std::nullopt;
@@ -75,6 +75,12 @@ std::optional<cv::Rect2d> Tracker::hold(bool coast) {
   if (!holdable() || !learning_pending_) return std::nullopt;
   learning_pending_ = false;
   return clipped_or_none(do_hold(coast), frame_size_);
+}
+
+std::optional<cv::Rect2d> Tracker::relocate(const cv::Rect2d& box) {
+  if (!holdable() || !initialized_ || !finite(box) || !(box.width > 0.0) || !(box.height > 0.0)) return std::nullopt;
+  learning_pending_ = false;
+  return clipped_or_none(do_relocate(box), frame_size_);
 }
 
 Result<TrackerUpdate> Tracker::estimate(const cv::Mat& frame) {

@@ -30,6 +30,9 @@
 #include "superion/vision/tracker_factory.h"
 
 namespace superion::vision {
+namespace detail {
+class ColourSearch;
+}
 
 // Same values as the wire type TrackState's mode. hold: the target was tracked but is not seen on
 // this frame (the tracker's cues doubt it, a cover); the box is the last one moved on by the
@@ -82,6 +85,14 @@ struct TargetTrackerConfig {
   // a textured target is searched for, the tracker is held as long as its cues doubt it. Only
   // trackers that can hold (our KCF); 0 = off. [0, 1000] (docs/vision.md, "The occlusion hold")
   int hold_frames = 8;
+  // A textureless target (no detector) lost by its tracker is searched for over the whole frame by
+  // its colours (learnt from the ROI against the rest of the frame): the box of the last tracked
+  // size whose mean colour likelihood most exceeds its surround's, when that contrast is at least
+  // colour_min_ratio x the ROI's own and its PHOG passes the check, restarts the tracker (mode
+  // detect). false: such a target is found again only by its tracker. (docs/vision.md, "The
+  // colour search")
+  bool colour_search = true;
+  double colour_min_ratio = 0.5;  // (0, 1]
   int redetect_interval_frames = 150;  // forced detection every N tracked frames (drift); 0 = off, [0, 1e6]
   // While searching, the tracker keeps running; when its box passes the loss checks again and the
   // detector has not found the target, tracking resumes from it.
@@ -199,6 +210,17 @@ class TargetTracker {
   // they do not, or when it gives none (NaN never fires).
   [[nodiscard]] std::optional<std::string> tracker_doubt(const TrackerUpdate& update) const;
   bool adopt_detection(const cv::Mat& frame, const DetectionResult& detection, TrackFrame& result);
+  // Restarts the tracker at `box` (a detection's, or the colour search's): mode detect, or lost
+  // when the tracker refuses it (note). True when restarted.
+  bool restart_at(const cv::Mat& frame, const cv::Rect2d& box, TrackFrame& result);
+  // The colour search of a lost textureless target (colour_search): moves the tracker (or restarts
+  // it) to a candidate that passes, else says why not in the note. `tracker_box`: where the
+  // tracker is on this frame, if anywhere.
+  void search_by_colour(const cv::Mat& frame, const std::optional<cv::Rect2d>& tracker_box, TrackFrame& result);
+  // The size the colour search looks for: that of a verified box off the border.
+  void remember_size(const cv::Rect2d& box);
+  // A colour candidate overlapping the tracker's box this much is where the tracker already is.
+  static constexpr double kColourAgreesIou = 0.3;
   // A periodic re-detection's result on `frame` into `out` (restart the tracker when found).
   void apply_redetection(const cv::Mat& frame, const Result<DetectionResult>& detection, FrameFollowUp& out);
   void update_confidence_mean(float confidence);
@@ -217,6 +239,8 @@ class TargetTracker {
   std::optional<RedetectionJob> ready_job_;  // made by finish_frame, not yet taken
   bool job_out_ = false;                     // taken, result not yet given back
   std::unique_ptr<Tracker> tracker_;
+  std::unique_ptr<detail::ColourSearch> colour_;  // a textureless target's colours (colour_search)
+  cv::Size2d last_size_;                          // of the last verified box: the colour search's size
   State state_ = State::idle;
   cv::Size frame_size_;
   int frames_since_detection_ = 0;

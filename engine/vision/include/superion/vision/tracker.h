@@ -71,6 +71,13 @@ class Tracker {
   // tracker cannot (holdable() false) or no learning is pending.
   [[nodiscard]] virtual bool holdable() const { return false; }
   std::optional<cv::Rect2d> hold(bool coast = true);
+  // Moves the tracker to look for the target in `box` (frame px) on the next frame, when a search
+  // of another kind (DAT's colour search) found it elsewhere: the last estimate and its learning
+  // are dropped if pending, as by hold(), the model is kept, the size becomes the box's (within the
+  // tracker's own bounds) and the predicted motion is cleared. The box there (clipped), or nullopt
+  // (and nothing changes) when the tracker cannot (holdable() false), is not initialised or `box`
+  // is not finite and positive.
+  std::optional<cv::Rect2d> relocate(const cv::Rect2d& box);
 
  protected:
   enum class Input { gray8, bgr8 };
@@ -87,6 +94,8 @@ class Tracker {
   virtual cv::Rect2d do_rescale(double /*factor*/) { return {}; }
   // hold()'s work: the state before the last estimate, and the box of it (frame px).
   virtual cv::Rect2d do_hold(bool /*coast*/) { return {}; }
+  // relocate()'s work: the state before the last estimate, at `box`; the box of it (frame px).
+  virtual cv::Rect2d do_relocate(const cv::Rect2d& /*box*/) { return {}; }
   virtual void do_reset() = 0;
 
  private:

@@ -1,0 +1,122 @@
+#include "colour_search.h"
+
+#include <opencv2/imgproc.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace superion::vision::detail {
+namespace {
+
+double scale_for(const cv::Size2d& size) {
+  const double side = 0.5 * (size.width + size.height);
+  return side > ColourSearch::kSearchSidePx ? ColourSearch::kSearchSidePx / side : 1.0;
+}
+
+// A grey frame is searched as BGR, as our KCF's colour model does.
+void as_bgr(const cv::Mat& frame, cv::Mat& out) {
+  if (frame.channels() == 1) {
+    cv::cvtColor(frame, out, cv::COLOR_GRAY2BGR);
+  } else {
+    out = frame;
+  }
+}
+
+}  // namespace
+
+void ColourSearch::integral_at(const cv::Mat& frame, double scale) const {
+  cv::Mat bgr;
+  as_bgr(frame, bgr);
+  if (scale < 1.0) {
+    const cv::Size to{std::max(1, int(std::lround(bgr.cols * scale))), std::max(1, int(std::lround(bgr.rows * scale)))};
+    cv::resize(bgr, small_, to, 0, 0, cv::INTER_AREA);
+  } else {
+    small_ = bgr;
+  }
+  histogram_.likelihood(small_, likelihood_);
+  cv::integral(likelihood_, integral_, CV_64F);
+}
+
+double ColourSearch::contrast_at(int x, int y, int w, int h) const {
+  const int cols = integral_.cols - 1, rows = integral_.rows - 1;
+  const auto sum = [&](int x0, int y0, int x1, int y1, double& count) {
+    x0 = std::clamp(x0, 0, cols), x1 = std::clamp(x1, 0, cols), y0 = std::clamp(y0, 0, rows), y1 = std::clamp(y1, 0, rows);
+    count = double(x1 - x0) * double(y1 - y0);
+    return integral_.at<double>(y1, x1) - integral_.at<double>(y0, x1) - integral_.at<double>(y1, x0) +
+           integral_.at<double>(y0, x0);
+  };
+  // The ring: the box grown by half its mean side on each axis in total (as the colour scale
+  // rescue's), less the box, clipped to the map.
+  const int grow = std::max(1, int(std::lround(0.25 * (w + h))));
+  double inner_count = 0.0, outer_count = 0.0;
+  const double inner = sum(x, y, x + w, y + h, inner_count);
+  const double outer = sum(x - grow, y - grow, x + w + grow, y + h + grow, outer_count);
+  if (inner_count < 1.0 || outer_count - inner_count < 1.0) return inner_count < 1.0 ? -1.0 : inner / inner_count;
+  return inner / inner_count - (outer - inner) / (outer_count - inner_count);
+}
+
+bool ColourSearch::learn(const cv::Mat& frame, const cv::Rect2d& roi) {
+  const double scale = scale_for(roi.size());
+  cv::Mat bgr, small;
+  as_bgr(frame, bgr);
+  const cv::Size to{std::max(1, int(std::lround(bgr.cols * scale))), std::max(1, int(std::lround(bgr.rows * scale)))};
+  if (scale < 1.0) {
+    cv::resize(bgr, small, to, 0, 0, cv::INTER_AREA);
+  } else {
+    small = bgr;
+  }
+  const cv::Rect2d target{roi.x * scale, roi.y * scale, roi.width * scale, roi.height * scale};
+  const cv::Rect inside = cv::Rect(cv::Point(int(std::lround(target.x)), int(std::lround(target.y))),
+                                   cv::Size(std::max(1, int(std::lround(target.width))),
+                                            std::max(1, int(std::lround(target.height))))) &
+                          cv::Rect(0, 0, small.cols, small.rows);
+  if (inside.area() <= 0 || inside.area() >= small.cols * small.rows) return false;
+  // No inner padding: the whole box is the target's; the background, the whole rest of the frame.
+  histogram_.clear();
+  const double whole_frame = 2.0 * double(small.cols + small.rows) / std::max(1.0, 0.5 * (target.width + target.height));
+  histogram_.learn(small, target, 1.0, 0.0, whole_frame);
+  integral_at(frame, scale);
+  reference_contrast_ = contrast_at(inside.x, inside.y, inside.width, inside.height);
+  return true;
+}
+
+double ColourSearch::contrast_of(const cv::Mat& frame, const cv::Rect2d& box) const {
+  if (empty() || frame.empty()) return std::numeric_limits<double>::quiet_NaN();
+  const double scale = scale_for(box.size());
+  integral_at(frame, scale);
+  const cv::Rect inside = cv::Rect(cv::Point(int(std::lround(box.x * scale)), int(std::lround(box.y * scale))),
+                                   cv::Size(std::max(1, int(std::lround(box.width * scale))),
+                                            std::max(1, int(std::lround(box.height * scale))))) &
+                          cv::Rect(0, 0, integral_.cols - 1, integral_.rows - 1);
+  if (inside.area() <= 0) return std::numeric_limits<double>::quiet_NaN();
+  return contrast_at(inside.x, inside.y, inside.width, inside.height);
+}
+
+std::optional<ColourSearch::Candidate> ColourSearch::find(const cv::Mat& frame, const cv::Size2d& size) const {
+  if (empty() || frame.empty()) return std::nullopt;
+  const double scale = scale_for(size);
+  integral_at(frame, scale);
+  const int cols = integral_.cols - 1, rows = integral_.rows - 1;
+  const int w = std::max(1, int(std::lround(size.width * scale))), h = std::max(1, int(std::lround(size.height * scale)));
+  if (w > cols || h > rows) return std::nullopt;
+  Candidate best;
+  best.contrast = -2.0;
+  cv::Point at;
+  for (int y = 0; y + h <= rows; ++y) {
+    for (int x = 0; x + w <= cols; ++x) {
+      const double c = contrast_at(x, y, w, h);
+      if (c > best.contrast) {
+        best.contrast = c;
+        at = {x, y};
+      }
+    }
+  }
+  // Back to frame px, the box's centre kept and its size the one asked for.
+  const cv::Point2d centre{(at.x + 0.5 * w) / scale, (at.y + 0.5 * h) / scale};
+  best.box = cv::Rect2d{centre.x - 0.5 * size.width, centre.y - 0.5 * size.height, size.width, size.height} &
+             cv::Rect2d{0.0, 0.0, double(frame.cols), double(frame.rows)};
+  return best;
+}
+
+}  // namespace superion::vision::detail
