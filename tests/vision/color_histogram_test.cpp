@@ -1,6 +1,7 @@
 // Staple's colour model inside our KCF (engine/vision/src/color_histogram.h): the foreground
 // likelihood, the box scores by integral image, the options, and the merged tracker.
 #include "color_histogram.h"
+#include "colour_search.h"
 
 #include <gtest/gtest.h>
 
@@ -240,6 +241,34 @@ TEST(ColorHistogram, TheColourScaleRescueFollowsATargetThatChangesShape) {
 }
 
 // merge_factor 0 computes the histogram but leaves the correlation filter's result unchanged.
+// DAT's colour search (colour_search.h): learnt from the red square against the whole green
+// frame, it finds the square anywhere in another frame, within the coarse scale's step; its
+// contrast there is close to the ROI's; a frame without the square gives a low contrast; and a
+// box larger than the frame, or an unlearnt search, finds nothing.
+TEST(ColourSearch, FindsTheTargetAnywhereByItsColours) {
+  detail::ColourSearch search;
+  EXPECT_TRUE(search.empty());
+  EXPECT_FALSE(search.find(coloured_scene({320, 240}, {40, 30}, 48, 1), {48, 48}).has_value());
+  ASSERT_TRUE(search.learn(coloured_scene({320, 240}, {40, 30}, 48, 1), {40, 30, 48, 48}));
+  EXPECT_GT(search.reference_contrast(), 0.6);
+  const std::optional<detail::ColourSearch::Candidate> found = search.find(coloured_scene({320, 240}, {230, 160}, 48, 2), {48, 48});
+  ASSERT_TRUE(found.has_value());
+  EXPECT_GT(iou(found->box, {230, 160, 48, 48}), 0.7);
+  EXPECT_NEAR(found->box.width, 48.0, 1e-9);
+  EXPECT_GT(found->contrast, 0.8 * search.reference_contrast());
+  EXPECT_NEAR(search.contrast_of(coloured_scene({320, 240}, {230, 160}, 48, 2), {230, 160, 48, 48}), found->contrast, 0.1);
+  // No square: nothing with the target's colours.
+  cv::Mat green = coloured_scene({320, 240}, {0, 0}, 0, 3);
+  const std::optional<detail::ColourSearch::Candidate> none = search.find(green, {48, 48});
+  ASSERT_TRUE(none.has_value());
+  EXPECT_LT(none->contrast, 0.2 * search.reference_contrast());
+  EXPECT_FALSE(search.find(green, {400, 48}).has_value());  // wider than the frame
+  // An ROI of the whole frame leaves no background to learn.
+  detail::ColourSearch whole;
+  EXPECT_FALSE(whole.learn(green, {0, 0, 320, 240}));
+  EXPECT_TRUE(whole.empty());
+}
+
 TEST(ColorHistogram, ZeroMergeFactorIsThePlainFilter) {
   KcfConfig with;
   with.color_histogram.merge_factor = 0.0;

@@ -322,5 +322,39 @@ TEST(Kcf, HoldUndoesTheEstimateAndItsLearning) {
   EXPECT_FALSE(csrt->hold().has_value());
 }
 
+// A target that jumped far out of the tracker's window (shown again elsewhere): relocated there,
+// our KCF finds it on the next frame with the model it had, at the size it was given. Bad boxes
+// change nothing.
+TEST(Kcf, RelocateMovesTheSearchAndKeepsTheModel) {
+  const cv::Mat background = testing::textured_image({480, 360}, 44);
+  const cv::Mat patch = testing::textured_image({60, 60}, 45, 60);
+  const auto frame = [&](cv::Point at) { return testing::paste(background, patch, at); };
+  std::unique_ptr<Tracker> kcf = make_kcf_tracker(bacf_config());
+  EXPECT_FALSE(kcf->relocate({300, 200, 60, 60}).has_value());  // not initialised
+  ASSERT_TRUE(kcf->init(frame({60, 60}), {60, 60, 60, 60}).is_ok());
+  for (int k = 1; k <= 4; ++k) ASSERT_TRUE(kcf->update(frame({60 + 3 * k, 60})).is_ok());
+  const cv::Point there{330, 240};  // 260 px away: far outside the padded window
+  const Result<TrackerUpdate> lost = kcf->estimate(frame(there));
+  ASSERT_TRUE(lost.is_ok());
+  EXPECT_LT(iou(lost.value().box, {double(there.x), double(there.y), 60, 60}), 0.01);
+  EXPECT_FALSE(kcf->relocate({std::nan(""), 0, 60, 60}).has_value());
+  EXPECT_FALSE(kcf->relocate({300, 200, 0, 60}).has_value());
+  EXPECT_TRUE(kcf->learning_pending());  // the bad boxes changed nothing
+  // Off by 8 px, as the colour search's coarse box may be, and 10 % too large.
+  const std::optional<cv::Rect2d> moved = kcf->relocate({there.x - 11.0, there.y + 5.0, 66, 66});
+  ASSERT_TRUE(moved.has_value());
+  EXPECT_FALSE(kcf->learning_pending());  // the estimate elsewhere is not learnt
+  EXPECT_NEAR(moved->x + 0.5 * moved->width, there.x - 11.0 + 33.0, 1e-6);
+  EXPECT_NEAR(moved->width, 66.0, 1.0);
+  const Result<TrackerUpdate> found = kcf->update(frame(there));
+  ASSERT_TRUE(found.is_ok());
+  EXPECT_GT(iou(found.value().box, {double(there.x), double(there.y), 60, 60}), 0.75);
+  EXPECT_GT(found.value().psr, 8.0);
+  // Trackers that learn within their estimate are not moved.
+  std::unique_ptr<Tracker> csrt = std::move(make_tracker("opencv-csrt")).value();
+  ASSERT_TRUE(csrt->init(frame({60, 60}), {60, 60, 60, 60}).is_ok());
+  EXPECT_FALSE(csrt->relocate({300, 200, 60, 60}).has_value());
+}
+
 }  // namespace
 }  // namespace superion::vision
