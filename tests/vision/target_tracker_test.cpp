@@ -714,6 +714,33 @@ TEST(Dat, ATexturelessTargetThatLeftTheViewIsFoundAgainByItsColours) {
   EXPECT_EQ(unsearched.found_within, -1);
 }
 
+// The stream's resolution halves (a camera reconfigured): the tracker is reset, and the textureless
+// target is found again by its colours at half its size.
+TEST(Dat, ATexturelessTargetIsFoundByItsColoursAfterTheFrameSizeChanges) {
+  cv::Mat grey;
+  cv::cvtColor(testing::textured_image({480, 360}, 62), grey, cv::COLOR_BGR2GRAY);
+  grey.convertTo(grey, CV_8U, 0.35, 80.0);
+  cv::Mat frame;
+  cv::cvtColor(grey, frame, cv::COLOR_GRAY2BGR);
+  cv::circle(frame, {232, 152}, 30, cv::Scalar(20, 140, 230), cv::FILLED, cv::LINE_AA);
+  TargetTrackerConfig c;
+  c.model.min_keypoints = 100000;  // no detector
+  TargetTracker dat(c);
+  ASSERT_TRUE(dat.start(frame, {200, 120, 64, 64}).is_ok());
+  ASSERT_FALSE(dat.model_quality().textured);
+  ASSERT_EQ(dat.process(frame).mode, TrackMode::track);
+  cv::Mat half;
+  cv::resize(frame, half, {240, 180}, 0, 0, cv::INTER_AREA);
+  const cv::Rect2d truth{100, 60, 32, 32};
+  const TrackFrame changed = dat.process(half);
+  EXPECT_NE(changed.note.find("frame size changed"), std::string::npos) << changed.note;
+  ASSERT_EQ(changed.mode, TrackMode::detect) << changed.note;  // the tracker was reset: restarted on the colours
+  EXPECT_GT(iou(changed.box, truth), 0.6) << changed.note;
+  TrackFrame next = dat.process(half);
+  EXPECT_TRUE(next.has_target()) << next.note;
+  EXPECT_GT(iou(next.box, truth), 0.6) << next.note;
+}
+
 TEST(Dat, ModeNamesMatchTheWire) {
   EXPECT_EQ(to_string(TrackMode::detect), "detect");
   EXPECT_EQ(to_string(TrackMode::track), "track");

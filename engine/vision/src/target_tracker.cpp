@@ -183,8 +183,12 @@ TrackFrame TargetTracker::process(const cv::Mat& frame) {
     return finish(result);
   }
   if (frame.size() != frame_size_) {
-    // The tracker's box means nothing in a resized stream; the detector works at any size.
+    // The tracker's box means nothing in a resized stream; the detector works at any size, and the
+    // colour search at the target's size scaled with the frame.
     result.note = "frame size changed; searching";
+    if (frame_size_.area() > 0) {
+      last_size_ = {last_size_.width * frame.cols / frame_size_.width, last_size_.height * frame.rows / frame_size_.height};
+    }
     frame_size_ = frame.size();
     tracker_->reset();
     held_frames_ = 0;
