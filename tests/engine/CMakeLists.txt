@@ -1,4 +1,4 @@
-# The engine: configuration (unit), its inputs in process (domains 100..104), and the whole system
+# The engine: configuration (unit), its inputs in process (domains 100..105), and the whole system
 # on the simulated world (processes, domains 80..89).
 add_executable(superion_engine_tests engine_config_test.cpp engine_inputs_test.cpp engine_process_test.cpp
                operator_guard_test.cpp frame_pool_test.cpp)

@@ -1,7 +1,8 @@
-// The engine's non-DDS inputs, in process (domains 100..104): an offline re-run from a bag of a
+// The engine's non-DDS inputs, in process (domains 100..105): an offline re-run from a bag of a
 // simulated camera (issue [record] item 4: the track and IBVS outputs come out, as TwistStamped or
 // as a COLA2 body velocity request), an image folder with a corrupt frame, a camera that is not
-// there, a PCD folder for the H-ROV. Failures are reported in the heartbeat and the engine runs on.
+// there, a PCD folder for the H-ROV, and a textureless target covered for a moment (mode hold on
+// the wire). Failures are reported in the heartbeat and the engine runs on.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -10,6 +11,7 @@
 #include <functional>
 #include <limits>
 #include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
 #include <thread>
 
 #include "superion/bag/bag_writer.h"
@@ -203,6 +205,54 @@ TEST(EngineInputs, TheCola2InterfacePublishesBodyVelocityRequests) {
                     EXPECT_EQ(r->twist.linear.z, 0.0);  // a disabled axis carries no command
                     EXPECT_FALSE(wait_for(twists, 1s)) << "a cola2 engine must not publish TwistStamped";
                   });
+}
+
+// A textureless target (an orange disc on a low-contrast seabed: too few SIFT keypoints for the
+// detector) that a textured patch covers for 6 of the bag's frames: the engine accepts it for
+// tracking only, and the covered frames go out as MODE_HOLD, with a box, not as MODE_TRACK.
+TEST(EngineInputs, ACoveredTexturelessTargetIsPublishedAsHeld) {
+  cv::RNG rng(7);
+  cv::Mat seabed(480, 640, CV_8UC3);
+  rng.fill(seabed, cv::RNG::UNIFORM, cv::Scalar::all(90), cv::Scalar::all(120));
+  cv::GaussianBlur(seabed, seabed, {0, 0}, 3.0);
+  cv::Mat cover(110, 110, CV_8UC3);
+  rng.fill(cover, cv::RNG::UNIFORM, cv::Scalar::all(0), cv::Scalar::all(256));
+  cv::GaussianBlur(cover, cover, {0, 0}, 1.5);
+  const auto centre = [](int k) { return cv::Point{200 + 3 * k, 220 + k}; };
+  std::vector<cv::Mat> frames;
+  for (int k = 0; k < 40; ++k) {
+    cv::Mat f = seabed.clone();
+    cv::circle(f, centre(k), 40, cv::Scalar(30, 130, 230), cv::FILLED, cv::LINE_AA);
+    if (k >= 20 && k < 26) cover.copyTo(f(cv::Rect{centre(k) - cv::Point{55, 55}, cover.size()}));
+    frames.push_back(f);
+  }
+  const fs::path dir = temp_dir("hold");
+  write_camera_bag(dir, frames);
+  transport::Participant p(105, "engine_inputs_test operator");
+  transport::Reader<msg::TrackState> track(p, transport::topics::kAuvTrackState, transport::Qos::state(64));
+  Operator op(p);
+  RunningEngine engine(105, "engine: {roles: [auv]}\n"
+                            "auv:\n  camera: {source: bag, bag: " + dir.string() + ", topic: rt/superion/auv/camera/image, rate: 1, loop: true}\n"
+                            "  preview: {rate_hz: 0}\n");
+  msg::OperatorCommand roi;
+  roi.kind = msg::CommandKind::select_roi;
+  std::optional<msg::CommandAck> a;
+  for (int i = 0; i < 30 && !(a && a->accepted); ++i) {  // on one of the bag's first frames
+    const cv::Point c = centre(0);
+    roi.roi = {float(c.x - 44), float(c.y - 44), 88.0F, 88.0F};
+    a = op.send(roi);
+    if (!(a && a->accepted)) std::this_thread::sleep_for(100ms);
+  }
+  ASSERT_TRUE(a && a->accepted) << (a ? a->reason : "no answer");
+  EXPECT_THAT(a->reason, HasSubstr("textureless"));
+  const auto held = wait_for<msg::TrackState>(track, 15s, [](const msg::TrackState& s) { return s.mode == msg::TrackMode::hold; });
+  ASSERT_TRUE(held) << "no held frame";
+  EXPECT_TRUE(std::isfinite(held->box.x) && held->box.width > 40.0F) << held->box.width;
+  // The frame stamps are the bag's: the held one is a covered frame's (20..25 of a loop).
+  const std::int64_t index = (transport::to_ns(held->header.stamp) - 1'700'000'000'000'000'000) / 100'000'000;
+  EXPECT_GE(index, 20);
+  EXPECT_LT(index, 26 + 8);
+  fs::remove_all(dir);
 }
 
 TEST(EngineInputs, ACorruptFrameInAFolderIsReportedAndTheEngineGoesOn) {
