@@ -269,6 +269,29 @@ TEST(ColourSearch, FindsTheTargetAnywhereByItsColours) {
   EXPECT_TRUE(whole.empty());
 }
 
+// Every frame format DAT accepts is searched as 8-bit BGR (16-bit, 4 channels, grey); a frame of
+// another kind gives nothing, and nothing throws.
+TEST(ColourSearch, TakesEveryAcceptedFrameFormatAndRefusesOthers) {
+  const cv::Mat scene = coloured_scene({320, 240}, {40, 30}, 48, 1), moved = coloured_scene({320, 240}, {200, 120}, 48, 2);
+  detail::ColourSearch search;
+  cv::Mat deep, bgra;
+  scene.convertTo(deep, CV_16UC3, 257.0);
+  ASSERT_TRUE(search.learn(deep, {40, 30, 48, 48}));
+  cv::cvtColor(moved, bgra, cv::COLOR_BGR2BGRA);
+  const std::optional<detail::ColourSearch::Candidate> found = search.find(bgra, {48, 48});
+  ASSERT_TRUE(found.has_value());
+  EXPECT_GT(iou(found->box, {200, 120, 48, 48}), 0.7);
+  cv::Mat grey;
+  cv::cvtColor(moved, grey, cv::COLOR_BGR2GRAY);
+  EXPECT_TRUE(search.find(grey, {48, 48}).has_value());
+  const cv::Mat two_channels(240, 320, CV_8UC2, cv::Scalar(10, 20));
+  EXPECT_FALSE(search.find(two_channels, {48, 48}).has_value());
+  EXPECT_TRUE(std::isnan(search.contrast_of(two_channels, {10, 10, 48, 48})));
+  detail::ColourSearch other;
+  EXPECT_FALSE(other.learn(two_channels, {40, 30, 48, 48}));
+  EXPECT_FALSE(search.find(scene, {0, 48}).has_value());  // no size
+}
+
 TEST(ColorHistogram, ZeroMergeFactorIsThePlainFilter) {
   KcfConfig with;
   with.color_histogram.merge_factor = 0.0;

@@ -2,6 +2,8 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include "superion/vision/frame.h"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -14,20 +16,20 @@ double scale_for(const cv::Size2d& size) {
   return side > ColourSearch::kSearchSidePx ? ColourSearch::kSearchSidePx / side : 1.0;
 }
 
-// A grey frame is searched as BGR, as our KCF's colour model does.
-void as_bgr(const cv::Mat& frame, cv::Mat& out) {
-  if (frame.channels() == 1) {
-    cv::cvtColor(frame, out, cv::COLOR_GRAY2BGR);
-  } else {
-    out = frame;
-  }
+// Any accepted frame (frame.h) as 8-bit BGR, a grey one replicated as our KCF's colour model takes
+// it; false for a frame that is not one.
+bool as_bgr(const cv::Mat& frame, cv::Mat& out) {
+  Result<cv::Mat> bgr = to_bgr8(frame);
+  if (!bgr) return false;
+  out = std::move(bgr).value();
+  return true;
 }
 
 }  // namespace
 
-void ColourSearch::integral_at(const cv::Mat& frame, double scale) const {
+bool ColourSearch::integral_at(const cv::Mat& frame, double scale) const {
   cv::Mat bgr;
-  as_bgr(frame, bgr);
+  if (!as_bgr(frame, bgr)) return false;
   if (scale < 1.0) {
     const cv::Size to{std::max(1, int(std::lround(bgr.cols * scale))), std::max(1, int(std::lround(bgr.rows * scale)))};
     cv::resize(bgr, small_, to, 0, 0, cv::INTER_AREA);
@@ -36,6 +38,7 @@ void ColourSearch::integral_at(const cv::Mat& frame, double scale) const {
   }
   histogram_.likelihood(small_, likelihood_);
   cv::integral(likelihood_, integral_, CV_64F);
+  return true;
 }
 
 double ColourSearch::contrast_at(int x, int y, int w, int h) const {
@@ -59,7 +62,7 @@ double ColourSearch::contrast_at(int x, int y, int w, int h) const {
 bool ColourSearch::learn(const cv::Mat& frame, const cv::Rect2d& roi) {
   const double scale = scale_for(roi.size());
   cv::Mat bgr, small;
-  as_bgr(frame, bgr);
+  if (!as_bgr(frame, bgr)) return false;
   const cv::Size to{std::max(1, int(std::lround(bgr.cols * scale))), std::max(1, int(std::lround(bgr.rows * scale)))};
   if (scale < 1.0) {
     cv::resize(bgr, small, to, 0, 0, cv::INTER_AREA);
@@ -76,7 +79,7 @@ bool ColourSearch::learn(const cv::Mat& frame, const cv::Rect2d& roi) {
   histogram_.clear();
   const double whole_frame = 2.0 * double(small.cols + small.rows) / std::max(1.0, 0.5 * (target.width + target.height));
   histogram_.learn(small, target, 1.0, 0.0, whole_frame);
-  integral_at(frame, scale);
+  if (!integral_at(frame, scale)) return false;
   reference_contrast_ = contrast_at(inside.x, inside.y, inside.width, inside.height);
   return true;
 }
@@ -84,7 +87,7 @@ bool ColourSearch::learn(const cv::Mat& frame, const cv::Rect2d& roi) {
 double ColourSearch::contrast_of(const cv::Mat& frame, const cv::Rect2d& box) const {
   if (empty() || frame.empty()) return std::numeric_limits<double>::quiet_NaN();
   const double scale = scale_for(box.size());
-  integral_at(frame, scale);
+  if (!integral_at(frame, scale)) return std::numeric_limits<double>::quiet_NaN();
   const cv::Rect inside = cv::Rect(cv::Point(int(std::lround(box.x * scale)), int(std::lround(box.y * scale))),
                                    cv::Size(std::max(1, int(std::lround(box.width * scale))),
                                             std::max(1, int(std::lround(box.height * scale))))) &
@@ -94,9 +97,9 @@ double ColourSearch::contrast_of(const cv::Mat& frame, const cv::Rect2d& box) co
 }
 
 std::optional<ColourSearch::Candidate> ColourSearch::find(const cv::Mat& frame, const cv::Size2d& size) const {
-  if (empty() || frame.empty()) return std::nullopt;
+  if (empty() || frame.empty() || !(size.width > 0.0 && size.height > 0.0)) return std::nullopt;
   const double scale = scale_for(size);
-  integral_at(frame, scale);
+  if (!integral_at(frame, scale)) return std::nullopt;
   const int cols = integral_.cols - 1, rows = integral_.rows - 1;
   const int w = std::max(1, int(std::lround(size.width * scale))), h = std::max(1, int(std::lround(size.height * scale)));
   if (w > cols || h > rows) return std::nullopt;

@@ -19,9 +19,10 @@ class ColourSearch {
     double contrast = 0.0;  // mean likelihood in the box minus that of its ring, [-1, 1]
   };
 
-  // The target's colours from `roi` on `frame` (8-bit BGR or grey), the rest of the frame as the
-  // background; also the contrast of the ROI itself (reference_contrast()). False when the ROI
-  // leaves no pixel for one of the two.
+  // The target's colours from `roi` on `frame` (any frame frame.h accepts, as 8-bit BGR), the
+  // rest of the frame as the background; also the contrast of the ROI itself
+  // (reference_contrast()). False (nothing learnt) for a frame that is not one, or when the ROI
+  // leaves no pixel for one of the two. find() and contrast_of() give nothing for such a frame.
   bool learn(const cv::Mat& frame, const cv::Rect2d& roi);
   [[nodiscard]] bool empty() const { return histogram_.empty(); }
   void clear() { histogram_.clear(); }
@@ -39,8 +40,8 @@ class ColourSearch {
   static constexpr double kSearchSidePx = 16.0;  // the target's mean side in the searched image
 
  private:
-  // The likelihood map of `frame` at `scale`, as its integral image.
-  void integral_at(const cv::Mat& frame, double scale) const;
+  // The likelihood map of `frame` at `scale`, as its integral image; false for an unusable frame.
+  bool integral_at(const cv::Mat& frame, double scale) const;
   // Contrast of a w x h box at whole-pixel origin (x, y) of the map of integral_.
   [[nodiscard]] double contrast_at(int x, int y, int w, int h) const;
 
