@@ -242,8 +242,8 @@ TEST(ColorHistogram, TheColourScaleRescueFollowsATargetThatChangesShape) {
 
 // merge_factor 0 computes the histogram but leaves the correlation filter's result unchanged.
 // DAT's colour search (colour_search.h): learnt from the red square against the whole green
-// frame, it finds the square anywhere in another frame, within the coarse scale's step; its
-// contrast there is close to the ROI's; a frame without the square gives a low contrast; and a
+// frame, it finds the square anywhere in another frame, within the coarse scale's step, at a
+// contrast close to the ROI's; a frame without the square gives a low contrast; and a
 // box larger than the frame, or an unlearnt search, finds nothing.
 TEST(ColourSearch, FindsTheTargetAnywhereByItsColours) {
   detail::ColourSearch search;
@@ -256,7 +256,6 @@ TEST(ColourSearch, FindsTheTargetAnywhereByItsColours) {
   EXPECT_GT(iou(found->box, {230, 160, 48, 48}), 0.7);
   EXPECT_NEAR(found->box.width, 48.0, 1e-9);
   EXPECT_GT(found->contrast, 0.8 * search.reference_contrast());
-  EXPECT_NEAR(search.contrast_of(coloured_scene({320, 240}, {230, 160}, 48, 2), {230, 160, 48, 48}), found->contrast, 0.1);
   // No square: nothing with the target's colours.
   cv::Mat green = coloured_scene({320, 240}, {0, 0}, 0, 3);
   const std::optional<detail::ColourSearch::Candidate> none = search.find(green, {48, 48});
@@ -286,7 +285,6 @@ TEST(ColourSearch, TakesEveryAcceptedFrameFormatAndRefusesOthers) {
   EXPECT_TRUE(search.find(grey, {48, 48}).has_value());
   const cv::Mat two_channels(240, 320, CV_8UC2, cv::Scalar(10, 20));
   EXPECT_FALSE(search.find(two_channels, {48, 48}).has_value());
-  EXPECT_TRUE(std::isnan(search.contrast_of(two_channels, {10, 10, 48, 48})));
   detail::ColourSearch other;
   EXPECT_FALSE(other.learn(two_channels, {40, 30, 48, 48}));
   EXPECT_FALSE(search.find(scene, {0, 48}).has_value());  // no size

@@ -6,7 +6,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 
 namespace superion::vision::detail {
 namespace {
@@ -27,15 +26,20 @@ bool as_bgr(const cv::Mat& frame, cv::Mat& out) {
 
 }  // namespace
 
-bool ColourSearch::integral_at(const cv::Mat& frame, double scale) const {
+bool ColourSearch::shrunk(const cv::Mat& frame, double scale, cv::Mat& out) {
   cv::Mat bgr;
   if (!as_bgr(frame, bgr)) return false;
   if (scale < 1.0) {
     const cv::Size to{std::max(1, int(std::lround(bgr.cols * scale))), std::max(1, int(std::lround(bgr.rows * scale)))};
-    cv::resize(bgr, small_, to, 0, 0, cv::INTER_AREA);
+    cv::resize(bgr, out, to, 0, 0, cv::INTER_AREA);
   } else {
-    small_ = bgr;
+    out = bgr;
   }
+  return true;
+}
+
+bool ColourSearch::integral_at(const cv::Mat& frame, double scale) const {
+  if (!shrunk(frame, scale, small_)) return false;
   histogram_.likelihood(small_, likelihood_);
   cv::integral(likelihood_, integral_, CV_64F);
   return true;
@@ -61,14 +65,8 @@ double ColourSearch::contrast_at(int x, int y, int w, int h) const {
 
 bool ColourSearch::learn(const cv::Mat& frame, const cv::Rect2d& roi) {
   const double scale = scale_for(roi.size());
-  cv::Mat bgr, small;
-  if (!as_bgr(frame, bgr)) return false;
-  const cv::Size to{std::max(1, int(std::lround(bgr.cols * scale))), std::max(1, int(std::lround(bgr.rows * scale)))};
-  if (scale < 1.0) {
-    cv::resize(bgr, small, to, 0, 0, cv::INTER_AREA);
-  } else {
-    small = bgr;
-  }
+  cv::Mat small;
+  if (!shrunk(frame, scale, small)) return false;
   const cv::Rect2d target{roi.x * scale, roi.y * scale, roi.width * scale, roi.height * scale};
   const cv::Rect inside = cv::Rect(cv::Point(int(std::lround(target.x)), int(std::lround(target.y))),
                                    cv::Size(std::max(1, int(std::lround(target.width))),
@@ -79,21 +77,10 @@ bool ColourSearch::learn(const cv::Mat& frame, const cv::Rect2d& roi) {
   histogram_.clear();
   const double whole_frame = 2.0 * double(small.cols + small.rows) / std::max(1.0, 0.5 * (target.width + target.height));
   histogram_.learn(small, target, 1.0, 0.0, whole_frame);
-  if (!integral_at(frame, scale)) return false;
+  histogram_.likelihood(small, likelihood_);
+  cv::integral(likelihood_, integral_, CV_64F);
   reference_contrast_ = contrast_at(inside.x, inside.y, inside.width, inside.height);
   return true;
-}
-
-double ColourSearch::contrast_of(const cv::Mat& frame, const cv::Rect2d& box) const {
-  if (empty() || frame.empty()) return std::numeric_limits<double>::quiet_NaN();
-  const double scale = scale_for(box.size());
-  if (!integral_at(frame, scale)) return std::numeric_limits<double>::quiet_NaN();
-  const cv::Rect inside = cv::Rect(cv::Point(int(std::lround(box.x * scale)), int(std::lround(box.y * scale))),
-                                   cv::Size(std::max(1, int(std::lround(box.width * scale))),
-                                            std::max(1, int(std::lround(box.height * scale))))) &
-                          cv::Rect(0, 0, integral_.cols - 1, integral_.rows - 1);
-  if (inside.area() <= 0) return std::numeric_limits<double>::quiet_NaN();
-  return contrast_at(inside.x, inside.y, inside.width, inside.height);
 }
 
 std::optional<ColourSearch::Candidate> ColourSearch::find(const cv::Mat& frame, const cv::Size2d& size) const {

@@ -22,7 +22,7 @@ class ColourSearch {
   // The target's colours from `roi` on `frame` (any frame frame.h accepts, as 8-bit BGR), the
   // rest of the frame as the background; also the contrast of the ROI itself
   // (reference_contrast()). False (nothing learnt) for a frame that is not one, or when the ROI
-  // leaves no pixel for one of the two. find() and contrast_of() give nothing for such a frame.
+  // leaves no pixel for one of the two. find() gives nothing for such a frame.
   bool learn(const cv::Mat& frame, const cv::Rect2d& roi);
   [[nodiscard]] bool empty() const { return histogram_.empty(); }
   void clear() { histogram_.clear(); }
@@ -32,14 +32,13 @@ class ColourSearch {
   // or no model was learnt. The frame is searched at a scale that brings the target's mean side
   // to about kSearchSidePx (never enlarged).
   [[nodiscard]] std::optional<Candidate> find(const cv::Mat& frame, const cv::Size2d& size) const;
-  // The contrast of `box` (frame px) on `frame`, searched at the same scale; NaN without a model or
-  // for a box with no pixel in the frame.
-  [[nodiscard]] double contrast_of(const cv::Mat& frame, const cv::Rect2d& box) const;
 
   static constexpr int kBins = 16;              // per channel
   static constexpr double kSearchSidePx = 16.0;  // the target's mean side in the searched image
 
  private:
+  // `frame` as 8-bit BGR resized by `scale` (< 1; else as it is); false for an unusable frame.
+  static bool shrunk(const cv::Mat& frame, double scale, cv::Mat& out);
   // The likelihood map of `frame` at `scale`, as its integral image; false for an unusable frame.
   bool integral_at(const cv::Mat& frame, double scale) const;
   // Contrast of a w x h box at whole-pixel origin (x, y) of the map of integral_.
