@@ -52,7 +52,6 @@ class Kcf final : public Tracker {
   void do_init(const cv::Mat& frame, const cv::Rect2d& box) override {
     const int cell = config_.cell_size_px;
     target_size_ = box.size();
-    frame_size_ = frame.size();
     centre_ = {box.x + 0.5 * box.width - 0.5, box.y + 0.5 * box.height - 0.5};  // pixel-centre coordinates
     scale_ = 1.0;
     velocity_ = {0.0, 0.0};
@@ -178,9 +177,8 @@ class Kcf final : public Tracker {
       scale_ = held_scale_;
       log_factors_ = held_log_factors_;
     }
-    // The tracker's centre is pixel-centre (box()), inside the frame; the size at the same aspect.
-    centre_ = {std::clamp(to.x + 0.5 * to.width - 0.5, 0.0, double(frame_size_.width - 1)),
-               std::clamp(to.y + 0.5 * to.height - 0.5, 0.0, double(frame_size_.height - 1))};
+    // The tracker's centre is pixel-centre (box()); the size at the same aspect.
+    centre_ = {to.x + 0.5 * to.width - 0.5, to.y + 0.5 * to.height - 0.5};
     const double factor = std::sqrt(to.area() / target_size_.area());
     scale_ = config_.scale.enabled ? scale_filter_.clamp(factor) : scale_;
     velocity_ = {};
@@ -318,7 +316,6 @@ class Kcf final : public Tracker {
   detail::ScaleFilter scale_filter_;
   detail::ColorHistogram histogram_;
   cv::Size2d target_size_;  // at init, frame px
-  cv::Size frame_size_;     // at init
   cv::Point2d centre_;      // pixel-centre coordinates
   double scale_ = 1.0;
   cv::Point2d velocity_;    // frame px per frame, smoothed (motion_prediction)

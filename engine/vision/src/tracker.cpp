@@ -1,5 +1,6 @@
 #include "superion/vision/tracker.h"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -80,7 +81,10 @@ std::optional<cv::Rect2d> Tracker::hold(bool coast) {
 std::optional<cv::Rect2d> Tracker::relocate(const cv::Rect2d& box) {
   if (!holdable() || !initialized_ || !finite(box) || !(box.width > 0.0) || !(box.height > 0.0)) return std::nullopt;
   learning_pending_ = false;
-  return clipped_or_none(do_relocate(box), frame_size_);
+  // The box's centre inside the frame (on a pixel's centre at the edge), its size kept.
+  const double cx = std::clamp(box.x + 0.5 * box.width, 0.5, frame_size_.width - 0.5);
+  const double cy = std::clamp(box.y + 0.5 * box.height, 0.5, frame_size_.height - 0.5);
+  return clipped_or_none(do_relocate({cx - 0.5 * box.width, cy - 0.5 * box.height, box.width, box.height}), frame_size_);
 }
 
 Result<TrackerUpdate> Tracker::estimate(const cv::Mat& frame) {

@@ -94,7 +94,8 @@ class Tracker {
   virtual cv::Rect2d do_rescale(double /*factor*/) { return {}; }
   // hold()'s work: the state before the last estimate, and the box of it (frame px).
   virtual cv::Rect2d do_hold(bool /*coast*/) { return {}; }
-  // relocate()'s work: the state before the last estimate, at `box`; the box of it (frame px).
+  // relocate()'s work: the state before the last estimate, at `box` (its centre inside the frame);
+  // the box of it (frame px).
   virtual cv::Rect2d do_relocate(const cv::Rect2d& /*box*/) { return {}; }
   virtual void do_reset() = 0;
 
