@@ -102,6 +102,59 @@ INSTANTIATE_TEST_SUITE_P(AllTrackers, DatTest, ::testing::ValuesIn(tracker_names
                            return name;
                          });
 
+// The target turning in the image plane by 1.5 degrees a frame for 60 degrees (the AUV yawing over
+// it). With our KCF's rotation filter every frame is tracked, the corners turn with the target and
+// its PHOG, taken from the target seen upright, stays close to the model's (taken from the upright
+// box, it does not: tested by hand). Without it the tracked box stays upright, and its PHOG loses
+// the target.
+TEST(Dat, WithTheRotationFilterTheCornersTurnWithTheTarget) {
+  const cv::Mat background = testing::textured_image({480, 360}, 53);
+  // A target of mostly horizontal edges (bars over a texture): its PHOG changes when it turns.
+  cv::Mat target = testing::textured_image({120, 90}, 54, 40);
+  for (int y = 6; y < 90; y += 14) cv::rectangle(target, cv::Rect{4, y, 112, 6}, cv::Scalar(30, 40, 200), cv::FILLED);
+  const double step = 1.5 * CV_PI / 180.0;
+  const cv::Point2d centre{240.0, 180.0};
+  const auto frame = [&](int k) {
+    cv::Matx23d m = cv::getRotationMatrix2D({59.5f, 44.5f}, -k * step * 180.0 / CV_PI, 1.0);
+    m(0, 2) += centre.x - 60.0;
+    m(1, 2) += centre.y - 45.0;
+    cv::Mat turned, mask;
+    cv::warpAffine(target, turned, m, background.size(), cv::INTER_LINEAR);
+    cv::warpAffine(cv::Mat(target.size(), CV_8UC1, cv::Scalar(255)), mask, m, background.size(), cv::INTER_NEAREST);
+    cv::Mat out = background.clone();
+    turned.copyTo(out, mask);
+    return out;
+  };
+  const auto truth = [&](int k) { return box_corners(OrientedBox{centre, {120.0, 90.0}, k * step}); };
+  for (const bool rotation : {true, false}) {
+    TargetTrackerConfig config = config_with("kcf");
+    config.trackers.kcf.rotation.enabled = rotation;
+    config.redetect_interval_frames = 0;  // the tracked corners only
+    TargetTracker dat(config);
+    ASSERT_TRUE(dat.start(frame(0), {180.0, 135.0, 120.0, 90.0}).is_ok());
+    double worst = 0.0, last = 0.0;
+    int tracked = 0;
+    for (int k = 1; k <= 40; ++k) {
+      const TrackFrame r = dat.process(frame(k));
+      tracked += r.mode == TrackMode::track ? 1 : 0;
+      last = mean_corner_distance(r.corners, truth(k));
+      worst = std::max(worst, last);
+      if (rotation && r.mode == TrackMode::track) {
+        EXPECT_TRUE(is_convex_clockwise(r.corners)) << k;
+        EXPECT_LT(r.phog_distance, config.phog_loss_threshold) << k;
+      }
+    }
+    if (rotation) {
+      EXPECT_EQ(tracked, 40);
+      EXPECT_LT(worst, 6.0);
+    } else {
+      // The upright box's PHOG drifts from the model's as the target turns: frames are lost and the
+      // detector (the target has SIFT keypoints) has to find it again.
+      EXPECT_LT(tracked, 40);
+    }
+  }
+}
+
 TEST(Dat, PeriodicRedetectionRunsAfterTheFramesResult) {
   const Scene scene;
   TargetTrackerConfig c;

@@ -356,5 +356,59 @@ TEST(Kcf, RelocateMovesTheSearchAndKeepsTheModel) {
   EXPECT_FALSE(csrt->relocate({300, 200, 60, 60}).has_value());
 }
 
+
+// A textured target turning in the image plane by 1.5 degrees a frame (a down-looking camera on a
+// yawing vehicle) while it drifts: with the rotation filter the tracker reports the turn, and its
+// corners follow the target's; without it the box stays upright.
+TEST(Kcf, TheRotationFilterFollowsATargetTurningInThePlane) {
+  const cv::Mat background = testing::textured_image({480, 360}, 46);
+  const cv::Mat patch = testing::textured_image({90, 54}, 47, 60);
+  const double step = 1.5 * CV_PI / 180.0;
+  const auto centre = [](int k) { return cv::Point2d{200.0 + 1.5 * k, 170.0 + 0.5 * k}; };
+  const auto frame = [&](int k) {
+    // The patch turned by k steps about its centre, pasted with its centre at centre(k).
+    const cv::Point2d c = centre(k);
+    cv::Matx23d m = cv::getRotationMatrix2D({44.5f, 26.5f}, -k * step * 180.0 / CV_PI, 1.0);
+    m(0, 2) += c.x - 45.0;
+    m(1, 2) += c.y - 27.0;
+    cv::Mat turned, mask;
+    cv::warpAffine(patch, turned, m, background.size(), cv::INTER_LINEAR);
+    cv::warpAffine(cv::Mat(patch.size(), CV_8UC1, cv::Scalar(255)), mask, m, background.size(), cv::INTER_NEAREST);
+    cv::Mat out = background.clone();
+    turned.copyTo(out, mask);
+    return out;
+  };
+  const auto truth = [&](int k) { return OrientedBox{centre(k), {90.0, 54.0}, k * step}; };
+  for (const bool rotation : {true, false}) {
+    KcfConfig config = bacf_config();
+    config.rotation.enabled = rotation;
+    std::unique_ptr<Tracker> kcf = make_kcf_tracker(config);
+    ASSERT_TRUE(kcf->init(frame(0), {155.0, 143.0, 90.0, 54.0}).is_ok());
+    double worst_corner = 0.0, last_corner = 0.0;
+    constexpr int kFrames = 40;  // 60 degrees
+    for (int k = 1; k <= kFrames; ++k) {
+      const Result<TrackerUpdate> u = kcf->update(frame(k));
+      ASSERT_TRUE(u.is_ok()) << u.error();
+      const std::optional<OrientedBox> o = kcf->oriented();
+      ASSERT_EQ(o.has_value(), rotation);
+      const Quad corners = o ? box_corners(*o) : box_corners(u.value().box);
+      last_corner = mean_corner_distance(corners, box_corners(truth(k)));
+      worst_corner = std::max(worst_corner, last_corner);
+      if (o) {
+        // The update's box is the turned box's upright bounding box.
+        const cv::Rect2d bound = clip_to_image(bounding_box(corners), background.size());
+        EXPECT_NEAR(u.value().box.x, bound.x, 1e-6);
+        EXPECT_NEAR(u.value().box.width, bound.width, 1e-6);
+      }
+    }
+    if (rotation) {
+      EXPECT_NEAR(kcf->oriented()->angle, kFrames * step, 3.0 * CV_PI / 180.0);
+      EXPECT_LT(worst_corner, 6.0);
+    } else {
+      EXPECT_GT(last_corner, 15.0);  // an upright box's corners are far from a target turned 60 degrees
+    }
+  }
+}
+
 }  // namespace
 }  // namespace superion::vision

@@ -136,6 +136,36 @@ ImageWindow sample_window(const cv::Mat& frame, const cv::Point2d& centre, const
   return out;
 }
 
+ImageWindow sample_window(const cv::Mat& frame, const cv::Point2d& centre, const cv::Size2d& size,
+                          const cv::Size& out_size, double angle) {
+  if (angle == 0.0) return sample_window(frame, centre, size, out_size);
+  CV_Assert(!frame.empty() && out_size.width > 0 && out_size.height > 0 && size.width > 0.0 && size.height > 0.0);
+  const double c = std::cos(angle), s = std::sin(angle);
+  // Output px per frame px along the window's own axes, and the upright window that holds the
+  // turned one (a pixel more each way for the bilinear taps), sampled at the finer of the two.
+  const double sx = out_size.width / size.width, sy = out_size.height / size.height;
+  const double rho = std::max(sx, sy);
+  const cv::Size2d upright{std::abs(c) * size.width + std::abs(s) * size.height + 2.0 / rho,
+                           std::abs(s) * size.width + std::abs(c) * size.height + 2.0 / rho};
+  const ImageWindow big = sample_window(frame, centre, upright,
+                                        {std::max(1, int(std::ceil(upright.width * rho))),
+                                         std::max(1, int(std::ceil(upright.height * rho)))});
+  // Frame px per big px, and the big pixel of `centre`.
+  const double rx = big.size.width / big.pixels.cols, ry = big.size.height / big.pixels.rows;
+  const cv::Point2d at{0.5 * (big.pixels.cols - 1) + (centre.x - big.centre.x) / rx,
+                       0.5 * (big.pixels.rows - 1) + (centre.y - big.centre.y) / ry};
+  // Output pixel (u, v) lies (u - (W - 1) / 2) / sx, (v - (H - 1) / 2) / sy frame px from the centre
+  // along the turned axes: (c, s) and (-s, c) in the frame.
+  const double a = c / (sx * rx), b = -s / (sy * rx), d = s / (sx * ry), e = c / (sy * ry);
+  const double u0 = 0.5 * (out_size.width - 1), v0 = 0.5 * (out_size.height - 1);
+  const cv::Matx23d to_big(a, b, at.x - a * u0 - b * v0, d, e, at.y - d * u0 - e * v0);
+  ImageWindow out;
+  resample_affine(big.pixels, to_big, out_size, out.pixels);
+  out.centre = centre;
+  out.size = size;
+  return out;
+}
+
 namespace {
 
 // One axis of bilinear interpolation: output pixel u reads source pixels i0[u] and i1[u] (clamped:
@@ -214,6 +244,34 @@ void resample_scaled(const cv::Mat& src, const cv::Point2d& origin, const cv::Po
     resample_scaled<1>(src, tx, ty, out);
   } else {
     resample_scaled<3>(src, tx, ty, out);
+  }
+}
+
+void resample_affine(const cv::Mat& src, const cv::Matx23d& m, const cv::Size& out_size, cv::Mat& out) {
+  CV_Assert(!src.empty() && src.depth() == CV_8U && (src.channels() == 1 || src.channels() == 3));
+  CV_Assert(out_size.width > 0 && out_size.height > 0);
+  out.create(out_size, src.type());
+  const int channels = src.channels();
+  const int step = int(src.step[0]);
+  const std::uint8_t* base = src.ptr<std::uint8_t>();
+  for (int v = 0; v < out.rows; ++v) {
+    std::uint8_t* o = out.ptr<std::uint8_t>(v);
+    double x = m(0, 1) * v + m(0, 2), y = m(1, 1) * v + m(1, 2);
+    for (int u = 0; u < out.cols; ++u, x += m(0, 0), y += m(1, 0)) {
+      const double fx = std::floor(x), fy = std::floor(y);
+      const int i = int(fx), j = int(fy);
+      const int x0 = std::clamp(i, 0, src.cols - 1), x1 = std::clamp(i + 1, 0, src.cols - 1);
+      const int y0 = std::clamp(j, 0, src.rows - 1), y1 = std::clamp(j + 1, 0, src.rows - 1);
+      const float wx = float(x - fx), wy = float(y - fy);
+      const std::uint8_t* r0 = base + std::ptrdiff_t(y0) * step;
+      const std::uint8_t* r1 = base + std::ptrdiff_t(y1) * step;
+      for (int k = 0; k < channels; ++k) {
+        const float p00 = r0[x0 * channels + k], p01 = r0[x1 * channels + k];
+        const float p10 = r1[x0 * channels + k], p11 = r1[x1 * channels + k];
+        const float top = p00 + wx * (p01 - p00), bottom = p10 + wx * (p11 - p10);
+        o[u * channels + k] = cv::saturate_cast<std::uint8_t>(top + wy * (bottom - top));
+      }
+    }
   }
 }
 

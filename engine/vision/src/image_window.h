@@ -20,6 +20,18 @@ struct ImageWindow {
 ImageWindow sample_window(const cv::Mat& frame, const cv::Point2d& centre, const cv::Size2d& size,
                           const cv::Size& out_size);
 
+// The same window turned by `angle` radians about `centre` (clockwise on screen: the output's x axis
+// runs along (cos angle, sin angle) in the frame), i.e. the frame seen in the axes of a target
+// turned by that angle. The upright window around it is sampled first (sample_window, so area
+// averaging when shrinking), then turned by resample_affine. The window is exactly `size` about
+// `centre`, which the result returns. angle 0 is sample_window itself.
+ImageWindow sample_window(const cv::Mat& frame, const cv::Point2d& centre, const cv::Size2d& size,
+                          const cv::Size& out_size, double angle);
+
+// Bilinear resampling by an affine map: out(u, v) = src(M (u, v, 1)), pixel-centre coordinates, the
+// border replicated, exact weights. 8-bit, 1 or 3 channels.
+void resample_affine(const cv::Mat& src, const cv::Matx23d& out_to_src, const cv::Size& out_size, cv::Mat& out);
+
 // Bilinear resampling by an axis-aligned affine map: out(u, v) = src(origin.x + step.x u,
 // origin.y + step.y v), pixel-centre coordinates, the border replicated (cv::warpAffine with
 // WARP_INVERSE_MAP, INTER_LINEAR, BORDER_REPLICATE for a diagonal map, but with exact weights where

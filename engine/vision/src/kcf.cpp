@@ -33,12 +33,36 @@ cv::Mat complex_divide(const cv::Mat& a, const cv::Mat& b) {
   return out;
 }
 
+// The rotation filter is the scale filter's machinery over turns: steps of step_deg as the factor
+// e^step, whose log is the turn (ScaleFilter::Axis::rotation).
+ScaleFilterConfig as_filter(const RotationFilterConfig& r) {
+  ScaleFilterConfig c;
+  c.number_of_scales = r.number_of_angles;
+  c.sampled_scales = r.number_of_angles;
+  c.scale_step = std::exp(r.step_deg * CV_PI / 180.0);
+  c.sigma_factor = r.sigma_factor;
+  c.lambda = r.lambda;
+  c.learning_rate = r.learning_rate;
+  return c;
+}
+
+// `v` turned by `angle` (clockwise on screen): an offset along a turned target's axes in the
+// frame's axes; turn(v, -angle) takes a frame offset into the target's axes.
+cv::Point2d turn(const cv::Point2d& v, double angle) {
+  const double c = std::cos(angle), s = std::sin(angle);
+  return {c * v.x - s * v.y, s * v.x + c * v.y};
+}
+
 class Kcf final : public Tracker {
  public:
   explicit Kcf(const KcfConfig& config)
       : config_(config),
         background_aware_(config_.background_aware),
         scale_filter_(config_.scale, config_.use_color),
+        // The turns are judged on fHOG alone: colour says nothing of the orientation, and its
+        // channels would cost about 40 % more (docs/vision.md, "The rotation filter").
+        rotation_filter_(as_filter(config_.rotation), /*use_color=*/false, detail::ScaleFilter::Axis::rotation,
+                         config_.rotation.max_angle_deg * CV_PI / 180.0, config_.rotation.anchor_weight),
         histogram_(config_.color_histogram.bins) {
     config_.validate();
   }
@@ -54,6 +78,7 @@ class Kcf final : public Tracker {
     target_size_ = box.size();
     centre_ = {box.x + 0.5 * box.width - 0.5, box.y + 0.5 * box.height - 0.5};  // pixel-centre coordinates
     scale_ = 1.0;
+    angle_ = 0.0;
     velocity_ = {0.0, 0.0};
     // Template: the padded window, shrunk so that sqrt(area) <= template_size_px or enlarged so
     // that sqrt(area) >= min_template_size_px (between the two it is worked on at its own
@@ -89,6 +114,7 @@ class Kcf final : public Tracker {
     log_factors_.clear();
     if (config_.color_histogram.enabled) histogram_.learn(patch_, target_in_patch(x), 1.0);
     if (config_.scale.enabled) scale_filter_.init(frame, centre_, target_size_);
+    if (config_.rotation.enabled) rotation_filter_.init(frame, centre_, target_size_);
   }
 
   TrackerUpdate do_update(const cv::Mat& frame) override {
@@ -97,6 +123,7 @@ class Kcf final : public Tracker {
     //    (background-aware), and its peak, refined below a cell.
     held_centre_ = centre_;  // also the previous position, for the velocity
     held_scale_ = scale_;
+    held_angle_ = angle_;
     held_velocity_ = velocity_;
     held_log_factors_ = log_factors_;
     const Sample z = features(frame, clamp_to(frame, centre_ + config_.motion_prediction * velocity_));
@@ -131,18 +158,22 @@ class Kcf final : public Tracker {
     } else {
       peak = find_peak(response, exclusion_radius_);
     }
-    // A shift of d cells moves the target by d * cell template px = d * cell * (window / patch) frame px.
+    // A shift of d cells moves the target by d * cell template px = d * cell * (window / patch) frame px,
+    // along the window's axes (turned by the target's angle).
     const double px_per_cell_x = config_.cell_size_px * z.window.width / patch_size_.width;
     const double px_per_cell_y = config_.cell_size_px * z.window.height / patch_size_.height;
-    centre_ = clamp_to(frame, {z.centre.x + peak.shift.x * px_per_cell_x, z.centre.y + peak.shift.y * px_per_cell_y});
+    const cv::Point2d shift = turn({peak.shift.x * px_per_cell_x, peak.shift.y * px_per_cell_y}, angle_);
+    centre_ = clamp_to(frame, z.centre + shift);
     velocity_ += config_.velocity_rate * ((centre_ - held_centre_) - velocity_);
 
     // 2. Scale (DSST) at the new position, and the colour model's rescue for a target that
     //    changes its shape.
     if (config_.scale.enabled) {
-      scale_ = scale_filter_.estimate(frame, centre_, scale_);
+      scale_ = scale_filter_.estimate(frame, centre_, scale_, angle_);
       if (config_.color_scale.enabled && config_.color_histogram.enabled && !histogram_.empty()) rescue_scale(z);
     }
+    // 3. The in-plane rotation at the new position and scale.
+    if (config_.rotation.enabled) angle_ = rotation_filter_.estimate(frame, centre_, scale_, angle_);
 
     TrackerUpdate result;
     result.box = box();
@@ -166,6 +197,7 @@ class Kcf final : public Tracker {
     centre_ = coast ? clamp_to(learn_frame_, held_centre_ + config_.motion_prediction * held_velocity_) : held_centre_;
     learn_frame_.release();
     scale_ = held_scale_;
+    angle_ = held_angle_;
     velocity_ = held_velocity_;
     log_factors_ = held_log_factors_;  // the colour scale rescue's history without the frame
     return box();
@@ -175,6 +207,7 @@ class Kcf final : public Tracker {
     if (!learn_frame_.empty()) {
       learn_frame_.release();
       scale_ = held_scale_;
+      angle_ = held_angle_;
       log_factors_ = held_log_factors_;
     }
     // The tracker's centre is pixel-centre (box()); the size at the same aspect.
@@ -184,10 +217,18 @@ class Kcf final : public Tracker {
     velocity_ = {};
     return box();
   }
-  // The box of the current centre and scale (frame px, pixel-centre centre).
+  // The box of the current centre and scale (frame px, pixel-centre centre); turned, its upright
+  // bounding box.
   [[nodiscard]] cv::Rect2d box() const {
-    const cv::Size2d size{target_size_.width * scale_, target_size_.height * scale_};
+    const double c = std::abs(std::cos(angle_)), s = std::abs(std::sin(angle_));
+    const double w = target_size_.width * scale_, h = target_size_.height * scale_;
+    const cv::Size2d size{c * w + s * h, s * w + c * h};
     return {centre_.x + 0.5 - 0.5 * size.width, centre_.y + 0.5 - 0.5 * size.height, size.width, size.height};
+  }
+  [[nodiscard]] std::optional<OrientedBox> do_oriented() const override {
+    if (!config_.rotation.enabled) return std::nullopt;
+    return OrientedBox{{centre_.x + 0.5, centre_.y + 0.5}, {target_size_.width * scale_, target_size_.height * scale_},
+                       angle_};
   }
 
   // 3. Learning at the estimated position and scale: new coefficients (eq. 17), then linear
@@ -205,7 +246,8 @@ class Kcf final : public Tracker {
       cv::addWeighted(alpha_spectrum_, 1.0 - config_.interp_factor, alpha, config_.interp_factor, 0.0,
                       alpha_spectrum_);
     }
-    if (config_.scale.enabled) scale_filter_.learn(frame, centre_, scale_);
+    if (config_.scale.enabled) scale_filter_.learn(frame, centre_, scale_, angle_);
+    if (config_.rotation.enabled) rotation_filter_.learn(frame, centre_, scale_, angle_);
     if (config_.color_histogram.enabled) {
       histogram_.learn(patch_, target_in_patch(x), config_.color_histogram.learning_rate);
     }
@@ -219,6 +261,7 @@ class Kcf final : public Tracker {
     log_factors_.clear();
     learn_frame_.release();
     velocity_ = {0.0, 0.0};
+    angle_ = 0.0;
   }
 
  private:
@@ -239,7 +282,7 @@ class Kcf final : public Tracker {
   // full complex spectra into spectra_ for the background-aware one.
   Sample features(const cv::Mat& frame, const cv::Point2d& centre) {
     const detail::ImageWindow w = detail::sample_window(
-        frame, centre, {window_size_.width * scale_, window_size_.height * scale_}, patch_size_);
+        frame, centre, {window_size_.width * scale_, window_size_.height * scale_}, patch_size_, angle_);
     patch_ = w.pixels;  // for the colour histogram
     if (w.pixels.channels() == 1) {
       compute_fhog(w.pixels, config_.cell_size_px, planes_);
@@ -265,8 +308,8 @@ class Kcf final : public Tracker {
   // mapped from frame px by the window's resampling.
   [[nodiscard]] cv::Rect2d target_in_patch(const Sample& s) const {
     const double fx = patch_size_.width / s.window.width, fy = patch_size_.height / s.window.height;
-    const cv::Point2d c{0.5 * (patch_size_.width - 1) + (centre_.x - s.centre.x) * fx,
-                        0.5 * (patch_size_.height - 1) + (centre_.y - s.centre.y) * fy};
+    const cv::Point2d offset = turn(centre_ - s.centre, -angle_);
+    const cv::Point2d c{0.5 * (patch_size_.width - 1) + offset.x * fx, 0.5 * (patch_size_.height - 1) + offset.y * fy};
     const cv::Size2d size{target_size_.width * scale_ * fx, target_size_.height * scale_ * fy};
     return {c.x + 0.5 - 0.5 * size.width, c.y + 0.5 - 0.5 * size.height, size.width, size.height};
   }
@@ -277,8 +320,8 @@ class Kcf final : public Tracker {
   void rescue_scale(const Sample& z) {
     const ColorScaleConfig& c = config_.color_scale;
     const double fx = patch_size_.width / z.window.width, fy = patch_size_.height / z.window.height;
-    const cv::Point2d centre{0.5 * (patch_size_.width - 1) + (centre_.x - z.centre.x) * fx,
-                             0.5 * (patch_size_.height - 1) + (centre_.y - z.centre.y) * fy};
+    const cv::Point2d offset = turn(centre_ - z.centre, -angle_);
+    const cv::Point2d centre{0.5 * (patch_size_.width - 1) + offset.x * fx, 0.5 * (patch_size_.height - 1) + offset.y * fy};
     const cv::Size2d size{target_size_.width * scale_ * fx, target_size_.height * scale_ * fy};
     log_factors_.push_back(
         std::log(detail::best_box_factor(likelihood_integral_, centre, size, c.search_steps, c.step)));
@@ -314,13 +357,15 @@ class Kcf final : public Tracker {
   detail::BackgroundAwareFilter background_aware_;
   std::vector<cv::Mat> spectra_;  // the last sample's spectra, for the background-aware filter
   detail::ScaleFilter scale_filter_;
+  detail::ScaleFilter rotation_filter_;
   detail::ColorHistogram histogram_;
   cv::Size2d target_size_;  // at init, frame px
   cv::Point2d centre_;      // pixel-centre coordinates
   double scale_ = 1.0;
+  double angle_ = 0.0;      // radians, clockwise on screen (rotation)
   cv::Point2d velocity_;    // frame px per frame, smoothed (motion_prediction)
   cv::Point2d held_centre_, held_velocity_;  // before the last estimate (hold)
-  double held_scale_ = 1.0;
+  double held_scale_ = 1.0, held_angle_ = 0.0;
   cv::Size cells_, patch_size_;
   cv::Size2d window_size_;  // frame px at scale 1
   cv::Mat cosine_window_, labels_spectrum_, alpha_spectrum_;
@@ -383,8 +428,23 @@ void KcfConfig::validate(std::string_view prefix) const {
   }
   background_aware.validate(detail::key_name(prefix, "background_aware"));
   scale.validate(detail::key_name(prefix, "scale"));
+  rotation.validate(detail::key_name(prefix, "rotation"));
   color_histogram.validate(detail::key_name(prefix, "color_histogram"));
   color_scale.validate(detail::key_name(prefix, "color_scale"));
+}
+
+void RotationFilterConfig::validate(std::string_view prefix) const {
+  detail::require_in_range(prefix, "number_of_angles", number_of_angles, 3, 65);
+  if (number_of_angles % 2 == 0) {
+    throw std::invalid_argument(detail::key_name(prefix, "number_of_angles") + " = " +
+                                std::to_string(number_of_angles) + " must be odd (the middle turn is the current angle)");
+  }
+  detail::require_above(prefix, "step_deg", step_deg, 0.0, 10.0);
+  detail::require_above(prefix, "max_angle_deg", max_angle_deg, 0.0, 180.0);
+  detail::require_above(prefix, "sigma_factor", sigma_factor, 0.0, 10.0);
+  detail::require_above(prefix, "lambda", lambda, 0.0, 1.0);
+  detail::require_above(prefix, "learning_rate", learning_rate, 0.0, 1.0);
+  detail::require_in_range(prefix, "anchor_weight", anchor_weight, 0.0, 1.0);
 }
 
 void ColorScaleConfig::validate(std::string_view prefix) const {

@@ -10,6 +10,18 @@ Quad box_corners(const cv::Rect2d& box) {
           cv::Point2d{box.x + box.width, box.y + box.height}, cv::Point2d{box.x, box.y + box.height}};
 }
 
+Quad box_corners(const OrientedBox& box) {
+  const double c = std::cos(box.angle), s = std::sin(box.angle);
+  const double hw = 0.5 * box.size.width, hh = 0.5 * box.size.height;
+  Quad out;
+  const double offsets[4][2] = {{-hw, -hh}, {hw, -hh}, {hw, hh}, {-hw, hh}};
+  for (std::size_t i = 0; i < 4; ++i) {
+    const double dx = offsets[i][0], dy = offsets[i][1];
+    out[i] = {box.centre.x + c * dx - s * dy, box.centre.y + s * dx + c * dy};
+  }
+  return out;
+}
+
 Quad project(const cv::Matx33d& H, const Quad& quad) {
   Quad out;
   for (std::size_t i = 0; i < quad.size(); ++i) {

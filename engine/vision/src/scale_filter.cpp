@@ -52,7 +52,7 @@ void scale_spectra(const cv::Mat& features, const cv::Mat& dft, cv::Mat& spectra
 
 }  // namespace
 
-void ScaleFilter::init(const cv::Mat& frame, const cv::Point2d& centre, const cv::Size2d& target_size) {
+void ScaleFilter::init(const cv::Mat& frame, const cv::Point2d& centre, const cv::Size2d& target_size, double angle) {
   const int S = config_.sampled_scales;
   const int interpolated = config_.number_of_scales;
   base_size_ = target_size;
@@ -104,28 +104,46 @@ void ScaleFilter::init(const cv::Mat& frame, const cv::Point2d& centre, const cv
   cv::dft(labels, labels_spectrum, cv::DFT_COMPLEX_OUTPUT | cv::DFT_ROWS);
   labels_spectrum_ = labels_spectrum.colRange(0, K).clone();
 
-  // The box stays at least kMinTrackedSidePx a side and inside the frame's size (DSST's bounds).
-  const double smallest = std::min(target_size.width, target_size.height);
-  min_scale_ = std::max(config_.min_scale, kMinTrackedSidePx / smallest);
-  max_scale_ = std::min(config_.max_scale,
-                        std::min(frame.cols / target_size.width, frame.rows / target_size.height));
-  max_scale_ = std::max(max_scale_, min_scale_);
+  if (axis_ == Axis::rotation) {
+    // The turn is bounded by max_angle; the furthest sample's turn sizes the prepared window.
+    min_scale_ = -max_angle_;
+    max_scale_ = max_angle_;
+    largest_turn_ = std::log(factors_.at<double>(S - 1));
+  } else {
+    // The box stays at least kMinTrackedSidePx a side and inside the frame's size (DSST's bounds).
+    const double smallest = std::min(target_size.width, target_size.height);
+    min_scale_ = std::max(config_.min_scale, kMinTrackedSidePx / smallest);
+    max_scale_ = std::min(config_.max_scale,
+                          std::min(frame.cols / target_size.width, frame.rows / target_size.height));
+    max_scale_ = std::max(max_scale_, min_scale_);
+  }
 
   numerator_.release();
   last_sample_.release();
-  learn(frame, centre, 1.0);
+  learn(frame, centre, 1.0, angle);
+  if (anchor_weight_ > 0.0) {
+    first_numerator_ = numerator_.clone();
+    first_denominator_ = denominator_.clone();
+  }
 }
 
-void ScaleFilter::prepare_window(const cv::Mat& frame, const cv::Point2d& centre, double scale) {
+void ScaleFilter::prepare_window(const cv::Mat& frame, const cv::Point2d& centre, double scale, double angle) {
   const int S = factors_.cols;
-  const double largest = factors_.at<double>(S - 1);
   // Resample the largest window once to about model size x largest factor (area averaging), then
   // resample every scale's window out of it to the model size with an exact, sub-pixel affine map:
   // one expensive resize instead of S, and no rounding of the window sizes (2 % of a small model
-  // is a fraction of a pixel).
-  const cv::Size big_size{int(std::ceil(model_size_.width * largest)), int(std::ceil(model_size_.height * largest))};
-  const ImageWindow big =
-      sample_window(frame, centre, {base_size_.width * scale * largest, base_size_.height * scale * largest}, big_size);
+  // is a fraction of a pixel). For the rotation: the window that holds the box at its furthest
+  // turn, a pixel more each way for the bilinear taps. Both in the axes of the target at `angle`.
+  cv::Size2d grown{factors_.at<double>(S - 1), factors_.at<double>(S - 1)};
+  if (axis_ == Axis::rotation) {
+    const double c = std::cos(largest_turn_), s = std::abs(std::sin(largest_turn_));
+    const double w = model_size_.width, h = model_size_.height;
+    grown = {(c * w + s * h + 2.0) / w, (s * w + c * h + 2.0) / h};
+  }
+  const cv::Size big_size{int(std::ceil(model_size_.width * grown.width)),
+                          int(std::ceil(model_size_.height * grown.height))};
+  const ImageWindow big = sample_window(
+      frame, centre, {base_size_.width * scale * grown.width, base_size_.height * scale * grown.height}, big_size, angle);
   // Grey for fHOG; with a colour frame also the CIE Lab of each cell's mean colour (three colour
   // channels per cell, as in the translation filter).
   big_bgr_ = use_color_ ? big.pixels : cv::Mat();
@@ -140,17 +158,29 @@ void ScaleFilter::prepare_window(const cv::Mat& frame, const cv::Point2d& centre
 
 void ScaleFilter::sample_column(int i) {
   const int S = factors_.cols;
-  const double a = factors_.at<double>(i);
+  const double a = axis_ == Axis::scale ? factors_.at<double>(i) : 1.0;
   // Model pixel u maps to big pixel cx + (u - (W - 1) / 2) * f: the window of base x scale x a
   // frame px spread over the model's W pixels.
   const double fx = base_size_.width * window_scale_ * a / big_ratio_.x / model_size_.width;
   const double fy = base_size_.height * window_scale_ * a / big_ratio_.y / model_size_.height;
-  const cv::Point2d origin{big_centre_.x - fx * 0.5 * (model_size_.width - 1),
-                           big_centre_.y - fy * 0.5 * (model_size_.height - 1)};
-  resample_scaled(big_gray_, origin, {fx, fy}, model_size_, sample_);
+  const double u0 = 0.5 * (model_size_.width - 1), v0 = 0.5 * (model_size_.height - 1);
+  // The rotation's sample: the same window turned by this sample's angle about the centre.
+  const double turn = axis_ == Axis::rotation ? std::log(factors_.at<double>(i)) : 0.0;
+  const double cos_t = std::cos(turn), sin_t = std::sin(turn);
+  const double ma = cos_t * fx, mb = -sin_t * fy * big_ratio_.y / big_ratio_.x,
+               md = sin_t * fx * big_ratio_.x / big_ratio_.y, me = cos_t * fy;
+  const cv::Matx23d turned(ma, mb, big_centre_.x - ma * u0 - mb * v0, md, me, big_centre_.y - md * u0 - me * v0);
+  const auto resample = [&](const cv::Mat& big) {
+    if (axis_ == Axis::rotation) {
+      resample_affine(big, turned, model_size_, sample_);
+    } else {
+      resample_scaled(big, {big_centre_.x - fx * u0, big_centre_.y - fy * v0}, {fx, fy}, model_size_, sample_);
+    }
+  };
+  resample(big_gray_);
   compute_fhog(sample_, kScaleCellPx, planes_);
   if (big_bgr_.channels() == 3) {
-    resample_scaled(big_bgr_, origin, {fx, fy}, model_size_, sample_);
+    resample(big_bgr_);
     cell_means(sample_, kScaleCellPx, cell_colors_);
     append_lab_planes(cell_colors_, planes_);
   }
@@ -163,9 +193,10 @@ void ScaleFilter::sample_column(int i) {
   }
 }
 
-const cv::Mat& ScaleFilter::sample_spectra(const cv::Mat& frame, const cv::Point2d& centre, double scale) {
+const cv::Mat& ScaleFilter::sample_spectra(const cv::Mat& frame, const cv::Point2d& centre, double scale,
+                                           double angle) {
   const int S = factors_.cols;
-  prepare_window(frame, centre, scale);
+  prepare_window(frame, centre, scale, angle);
   for (int i = 0; i < S; ++i) sample_column(i);
   // The Hann window over the scales and the DFT of every feature row over the scale axis, in one
   // product by dft_matrix_.
@@ -178,18 +209,28 @@ const cv::Mat& ScaleFilter::sample_spectra(const cv::Mat& frame, const cv::Point
   return spectra_;
 }
 
-double ScaleFilter::estimate(const cv::Mat& frame, const cv::Point2d& centre, double scale) {
-  if (numerator_.empty() || config_.sampled_scales < 2) return scale;
-  const cv::Mat& z = sample_spectra(frame, centre, scale);
+double ScaleFilter::estimate(const cv::Mat& frame, const cv::Point2d& centre, double scale, double angle) {
+  const double current = axis_ == Axis::scale ? scale : angle;
+  if (numerator_.empty() || config_.sampled_scales < 2) return current;
+  const cv::Mat& z = sample_spectra(frame, centre, scale, angle);
   last_sample_ = z;  // a view of spectra_: learn() runs before the next sample
   last_centre_ = centre;
   last_scale_ = scale;
+  last_angle_ = angle;
   // Response y = F^-1{ sum_l conj(A^l) Z^l / (B + lambda) } (eq. 6), on the K non-negative
   // frequencies R_k (B is real: a sum of |F|^2).
   cv::Mat response_spectrum = summed_product(numerator_, z);
   cv::Vec2f* R = response_spectrum.ptr<cv::Vec2f>();
   const cv::Vec2f* B = denominator_.ptr<cv::Vec2f>();
   for (int k = 0; k < response_spectrum.cols; ++k) R[k] /= B[k][0] + float(config_.lambda);
+  if (anchor_weight_ > 0.0) {
+    // The first model's response, mixed in: (1 - w) adaptive + w first.
+    const cv::Mat first = summed_product(first_numerator_, z);
+    const cv::Vec2f* F = first.ptr<cv::Vec2f>();
+    const cv::Vec2f* B0 = first_denominator_.ptr<cv::Vec2f>();
+    const float w = float(anchor_weight_);
+    for (int k = 0; k < response_spectrum.cols; ++k) R[k] = (1.0f - w) * R[k] + w * F[k] / (B0[k][0] + float(config_.lambda));
+  }
   // The response's Fourier series (the band-limited interpolation of the S samples, R_k for
   // |k| <= (S-1)/2, S odd, R_{-k} = conj(R_k)) evaluated at every scale's position t, in samples:
   // y(t) = (R_0 + 2 sum_k Re(R_k e^{2 pi i k t / S})) / S. At whole t (every scale sampled: DSST)
@@ -223,19 +264,28 @@ double ScaleFilter::estimate(const cv::Mat& frame, const cv::Point2d& centre, do
     if (curvature < 0.0) steps = std::clamp(0.5 * (left - right) / curvature, -0.5, 0.5);
   }
   const double factor = interpolated_factors_.at<double>(best) * std::pow(config_.scale_step, steps);
-  return std::clamp(scale * factor, min_scale_, max_scale_);
+  return clamp(axis_ == Axis::scale ? scale * factor : angle + std::log(factor));
 }
 
-void ScaleFilter::learn(const cv::Mat& frame, const cv::Point2d& centre, double scale) {
+void ScaleFilter::learn(const cv::Mat& frame, const cv::Point2d& centre, double scale, double angle) {
   // The last estimate's sample, taken at the same centre, serves when the scale is the same or,
   // with the refined peak, within half a step of it: the label is then centred where the new scale
   // lies among the sample's scales instead of on its middle one. (Resampling on every change below
   // a step doubles the filter's work on most frames; reusing the sample for a whole step's change
   // or more lost accuracy, docs/vision.md.)
-  const double steps = last_sample_.empty() ? 0.0 : std::log(scale / last_scale_) / std::log(config_.scale_step);
-  const bool reuse = !last_sample_.empty() && centre == last_centre_ &&
-                     (scale == last_scale_ || (config_.refine_peak && std::abs(steps) <= 0.5));
-  const cv::Mat f = reuse ? last_sample_ : sample_spectra(frame, centre, scale);  // a header: shares the data
+  // Along the other quantity the sample must be the same: the scale exactly (the rotation filter
+  // runs after the scale's estimate, at the new scale), the angle within kSameTurn (the scale's
+  // estimate runs before the rotation's, whose refined angle moves a little on most frames; the
+  // features of a box turned by a degree differ little, and sampling again would double the scale
+  // filter's work).
+  constexpr double kSameTurn = CV_PI / 180.0;
+  const bool scale_axis = axis_ == Axis::scale;
+  const double moved = scale_axis ? std::log(scale / last_scale_) : angle - last_angle_;
+  const double steps = last_sample_.empty() ? 0.0 : moved / std::log(config_.scale_step);
+  const bool same_other = scale_axis ? std::abs(angle - last_angle_) <= kSameTurn : scale == last_scale_;
+  const bool reuse = !last_sample_.empty() && centre == last_centre_ && same_other &&
+                     (moved == 0.0 || (config_.refine_peak && std::abs(steps) <= 0.5));
+  const cv::Mat f = reuse ? last_sample_ : sample_spectra(frame, centre, scale, angle);  // a header: shares the data
   last_sample_.release();
   const double shift = reuse ? steps * factors_.cols / config_.number_of_scales : 0.0;  // in samples
   if (shift != 0.0) {

@@ -1,5 +1,7 @@
 #include "superion/vision/target_tracker.h"
 
+#include <opencv2/imgproc.hpp>
+
 #include <chrono>
 #include <algorithm>
 #include <cmath>
@@ -42,6 +44,28 @@ void append_note(TrackFrame& result, const std::string& text) {
 void set_box(TrackFrame& result, const cv::Rect2d& box) {
   result.box = box;
   result.corners = box_corners(box);
+}
+
+// A tracked box: the corners of the tracker's turned box when it estimates the rotation (the
+// servo then sees the target turn), else those of the upright box.
+void set_tracked_box(TrackFrame& result, const cv::Rect2d& box, const Tracker& tracker) {
+  result.box = box;
+  const std::optional<OrientedBox> turned = tracker.oriented();
+  result.corners = turned ? box_corners(*turned) : box_corners(box);
+}
+
+// The target in `frame` seen upright: the turned box's pixels resampled into its own axes
+// (bilinear, the border replicated), so that its PHOG compares with the upright model's.
+cv::Mat upright_patch(const cv::Mat& frame, const OrientedBox& turned) {
+  const cv::Size size{std::max(1, int(std::lround(turned.size.width))), std::max(1, int(std::lround(turned.size.height)))};
+  const double c = std::cos(turned.angle), s = std::sin(turned.angle);
+  // Patch pixel centre (u, v) lies at (u + 0.5 - W / 2, v + 0.5 - H / 2) along the turned axes from
+  // the centre (edge coordinates); frame pixel centres are at integer + 0.5.
+  const double du = 0.5 - 0.5 * size.width, dv = 0.5 - 0.5 * size.height;
+  const cv::Matx23d to_frame(c, -s, turned.centre.x - 0.5 + c * du - s * dv, s, c, turned.centre.y - 0.5 + s * du + c * dv);
+  cv::Mat patch;
+  cv::warpAffine(frame, patch, to_frame, size, cv::INTER_LINEAR | cv::WARP_INVERSE_MAP, cv::BORDER_REPLICATE);
+  return patch;
 }
 
 }  // namespace
@@ -242,7 +266,7 @@ TrackFrame TargetTracker::step(const cv::Mat& frame, TrackFrame result) {
       const bool at_border = config_.lose_at_border && touches_border(*held, frame_size_, config_.border_margin_px);
       if (!detector_.has_model() && !at_border) {
         result.mode = TrackMode::hold;
-        set_box(result, *held);
+        set_tracked_box(result, *held, *tracker_);
         append_note(result, "the tracker holds (" + *doubt + "), frame " + std::to_string(held_frames_) + " of " +
                                 std::to_string(config_.hold_frames) + ": coasting, not learning");
         return result;
@@ -264,7 +288,7 @@ TrackFrame TargetTracker::step(const cv::Mat& frame, TrackFrame result) {
   if (state_ == State::tracking) {
     if (!cause) {
       result.mode = TrackMode::track;
-      set_box(result, box);
+      set_tracked_box(result, box, *tracker_);
       remember_size(box);
       update_confidence_mean(result.tracker_confidence);
       return result;
@@ -296,7 +320,7 @@ TrackFrame TargetTracker::step(const cv::Mat& frame, TrackFrame result) {
   if (config_.reacquire_by_tracker && !cause && tracker_->initialized()) {
     state_ = State::tracking;
     result.mode = TrackMode::track;
-    set_box(result, box);
+    set_tracked_box(result, box, *tracker_);
     remember_size(box);
     append_note(result, "re-acquired: the tracked box verifies again");
     update_confidence_mean(result.tracker_confidence);
@@ -306,11 +330,15 @@ TrackFrame TargetTracker::step(const cv::Mat& frame, TrackFrame result) {
   return result;
 }
 
-Result<double> TargetTracker::phog_distance(const cv::Mat& frame, const cv::Rect2d& box) const {
-  const int levels = phog_levels_for(box);
+Result<double> TargetTracker::phog_distance(const cv::Mat& frame, const cv::Rect2d& box,
+                                            const std::optional<OrientedBox>& turned) const {
+  const bool upright = !turned || turned->angle == 0.0;
+  const int levels = phog_levels_for(upright ? box : cv::Rect2d{{0.0, 0.0}, turned->size});
   PhogConfig phog_config = config_.model.phog;
   phog_config.levels = levels;
-  const Result<Phog> phog = compute_phog(frame, box, phog_config);
+  const cv::Mat patch = upright ? cv::Mat() : upright_patch(frame, *turned);
+  const Result<Phog> phog = upright ? compute_phog(frame, box, phog_config)
+                                    : compute_phog(patch, cv::Rect2d{{0.0, 0.0}, patch.size()}, phog_config);
   if (!phog) return Result<double>::error(phog.error());
   return chi_square_distance(phog.value().histogram, model_->phog_by_levels[std::size_t(levels)].histogram);
 }
@@ -341,7 +369,8 @@ std::optional<std::string> TargetTracker::loss_cause(const cv::Mat& frame, const
   // The tracker's own cues, when the detector can undo a loss or at the border.
   const std::optional<std::string> doubt = tracker_doubt(update);
   if (doubt && (detector_.has_model() || at_border)) return (at_border ? "at the image border: " : "") + *doubt;
-  const Result<double> distance = phog_distance(frame, update.box);
+  const std::optional<OrientedBox> turned = tracker_->oriented();
+  const Result<double> distance = phog_distance(frame, update.box, turned);
   if (!distance) return "PHOG: " + distance.error();
   result.phog_distance = static_cast<float>(distance.value());
   if (distance.value() <= config_.phog_loss_threshold) return std::nullopt;
@@ -356,7 +385,9 @@ std::optional<std::string> TargetTracker::loss_cause(const cv::Mat& frame, const
       const cv::Rect2d box =
           cv::Rect2d{centre.x - 0.5 * size.width, centre.y - 0.5 * size.height, size.width, size.height} &
           cv::Rect2d{0.0, 0.0, double(frame_size_.width), double(frame_size_.height)};
-      const Result<double> d = box.area() > 0.0 ? phog_distance(frame, box) : Result<double>::error("empty");
+      std::optional<OrientedBox> scaled = turned;
+      if (scaled) scaled->size = {factor * scaled->size.width, factor * scaled->size.height};
+      const Result<double> d = box.area() > 0.0 ? phog_distance(frame, box, scaled) : Result<double>::error("empty");
       if (d && d.value() < best) {
         best = d.value();
         rescale = factor;

@@ -46,6 +46,30 @@ struct ScaleFilterConfig {
   void validate(std::string_view prefix = "scale") const;
 };
 
+// The target's in-plane rotation: the scale filter's one-dimensional correlation filter over
+// `number_of_angles` turns of the target box (step_deg apart, about the current angle, at the
+// current scale; fHOG only) instead of scales, run after the scale, its peak refined below a step.
+// Every sample of the tracker (translation, scale, colour) is then taken in the turned target's
+// axes, and the tracker reports the turned box (Tracker::oriented()): the servo sees the corners
+// turn, and the upright box is their bounding box. A camera looking down from a vehicle that yaws
+// sees exactly this. Off by default: on upright scenes (the development sequences) it costs
+// accuracy (docs/vision.md, "The rotation filter").
+struct RotationFilterConfig {
+  bool enabled = false;
+  int number_of_angles = 17;     // odd, [3, 65]
+  double step_deg = 2.0;         // (0, 10]
+  double max_angle_deg = 180.0;  // the angle is kept within +-this, (0, 180]
+  double sigma_factor = 0.25;    // label std = sigma_factor * sqrt(number_of_angles) steps, (0, 10]
+  double lambda = 0.01;          // (0, 1]
+  double learning_rate = 0.025;  // (0, 1]
+  // The share of the response from the first frame's model, never updated, beside the adaptive
+  // one: without it a slow turn is learnt into the adaptive model and the angle lags behind it,
+  // and on a deforming target the angle wanders. [0, 1]
+  double anchor_weight = 0.5;
+
+  void validate(std::string_view prefix = "rotation") const;
+};
+
 // Staple's colour model (Bertinetto et al., CVPR 2016): foreground / background colour histograms
 // learnt from the target box and the ring around it, whose per-pixel foreground likelihood, averaged
 // over a box of the target's size at every translation, is merged with the correlation response:
@@ -129,6 +153,7 @@ struct KcfConfig {  // defaults are the paper's HOG settings (TPAMI 2015, Table 
   TranslationFilter filter = TranslationFilter::kernelized;
   BackgroundAwareConfig background_aware{};  // used with filter = background_aware
   ScaleFilterConfig scale{};
+  RotationFilterConfig rotation{};
   ColorHistogramConfig color_histogram{};
   ColorScaleConfig color_scale{};  // used with color_histogram and scale enabled
 

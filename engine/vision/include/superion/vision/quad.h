@@ -12,6 +12,18 @@ using Quad = std::array<cv::Point2d, 4>;
 // The corners of an upright box, TL, TR, BR, BL (x + width and y + height are the far edges).
 Quad box_corners(const cv::Rect2d& box);
 
+// A box turned in the image plane: `size` in its own axes, about `centre` (edge coordinates, as a
+// cv::Rect2d's centre), by `angle` radians, positive clockwise on screen (y down): the box's x axis
+// points along (cos angle, sin angle).
+struct OrientedBox {
+  cv::Point2d centre;
+  cv::Size2d size;
+  double angle = 0.0;
+};
+
+// Its corners, TL, TR, BR, BL of the box before turning (clockwise on screen, as box_corners).
+Quad box_corners(const OrientedBox& box);
+
 // Maps each corner through the homography H (x' = H x in homogeneous coordinates).
 Quad project(const cv::Matx33d& H, const Quad& quad);
 

@@ -204,8 +204,10 @@ class TargetTracker {
   // tracker's box is to be scaled by to be kept (1: as it is; phog_rescale_factor).
   std::optional<std::string> loss_cause(const cv::Mat& frame, const TrackerUpdate& update, TrackFrame& result,
                                         double& rescale) const;
-  // The PHOG distance of `box` in `frame` to the model (the levels the box's size allows).
-  [[nodiscard]] Result<double> phog_distance(const cv::Mat& frame, const cv::Rect2d& box) const;
+  // The PHOG distance of `box` in `frame` to the model (the levels the box's size allows); of the
+  // target seen upright when the tracker gives it `turned` (the patch resampled into its axes).
+  [[nodiscard]] Result<double> phog_distance(const cv::Mat& frame, const cv::Rect2d& box,
+                                             const std::optional<OrientedBox>& turned = std::nullopt) const;
   // Why the tracker's own cues (PSR, confidence against its mean) doubt its box; nothing when
   // they do not, or when it gives none (NaN never fires).
   [[nodiscard]] std::optional<std::string> tracker_doubt(const TrackerUpdate& update) const;

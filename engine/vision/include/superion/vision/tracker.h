@@ -10,6 +10,7 @@
 #include <string_view>
 
 #include "superion/common/result.h"
+#include "superion/vision/quad.h"
 
 namespace superion::vision {
 
@@ -78,6 +79,13 @@ class Tracker {
   // (and nothing changes) when the tracker cannot (holdable() false), is not initialised or `box`
   // is not finite and positive.
   std::optional<cv::Rect2d> relocate(const cv::Rect2d& box);
+  // The target as a turned box, for a tracker that estimates the in-plane rotation (our KCF with
+  // its rotation filter): where it is now (after the last estimate, hold, rescale or relocate),
+  // unclipped; its bounding box is the update's box before clipping. nullopt for a tracker that
+  // does not, or when not initialised.
+  [[nodiscard]] std::optional<OrientedBox> oriented() const {
+    return initialized_ ? do_oriented() : std::nullopt;
+  }
 
  protected:
   enum class Input { gray8, bgr8 };
@@ -97,6 +105,7 @@ class Tracker {
   // relocate()'s work: the state before the last estimate, at `box` (its centre inside the frame);
   // the box of it (frame px).
   virtual cv::Rect2d do_relocate(const cv::Rect2d& /*box*/) { return {}; }
+  [[nodiscard]] virtual std::optional<OrientedBox> do_oriented() const { return std::nullopt; }
   virtual void do_reset() = 0;
 
  private:
