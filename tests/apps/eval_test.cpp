@@ -144,7 +144,8 @@ TEST(EvalDegrade, EveryKindKeepsTheFrameUsableAndTheTruthUnchanged) {
   for (const std::string& kind : degrade_names()) {
     Result<Degradation> d = Degradation::parse(kind);
     ASSERT_TRUE(d.is_ok()) << kind;
-    if (kind == "edge" || kind == "zoom") continue;  // fitted to a sequence (EvalDegrade.EdgeCuts..., ZoomEnlarges...)
+    // Fitted to a sequence (EvalDegrade.EdgeCuts..., ZoomEnlarges..., RotateTurns...).
+    if (kind == "edge" || kind == "zoom" || kind == "rotate") continue;
     EXPECT_EQ(d.value().spec(), kind);
     const cv::Mat out = d.value().apply(frame, 7, target, 20);  // a run's 21st frame: an occluded one
     EXPECT_EQ(out.type(), frame.type()) << kind;
@@ -312,6 +313,57 @@ TEST(EvalDegrade, ZoomEnlargesTheTargetSteadilyAndKeepsItInView) {
   ASSERT_TRUE(zoom.fit(across, size).is_ok());
   EXPECT_EQ(*zoom.box(across[1], size, 1), *across[1]);
   EXPECT_FALSE(zoom.fit(Truth{std::nullopt}, size).is_ok());
+}
+
+TEST(EvalDegrade, RotateTurnsTheViewSteadilyAndMarksTheTurnedTargetsBoundingBox) {
+  const cv::Size size{200, 200};
+  // Centres from x 70 to 130 (middle 100), y 100: the turn is about the frame's middle.
+  Truth truth;
+  for (int k = 0; k < 11; ++k) truth.push_back(cv::Rect2d{60.0 + 6 * k, 90, 20, 20});
+  Degradation rotate = Degradation::parse("rotate").value();
+  EXPECT_THROW((void)rotate.box(truth[0], size, 0), std::logic_error);
+  ASSERT_TRUE(rotate.fit(truth, size).is_ok());
+  EXPECT_EQ(rotate.size(size), size);
+  // The first frame is the frame itself; every box stays in view and ends turned by 90 degrees
+  // about (99.5, 99.5) (pixel centres): the last box, centred at (130, 100), goes to (100, 130).
+  EXPECT_EQ(*rotate.box(truth[0], size, 0), *truth[0]);
+  const cv::Rect2d last = *rotate.box(truth[10], size, 10);
+  EXPECT_NEAR(last.x + 0.5 * last.width, 100.0, 1e-6);
+  EXPECT_NEAR(last.y + 0.5 * last.height, 130.0, 1e-6);
+  EXPECT_NEAR(last.width, 20.0, 1e-6);  // a square turned by 90 degrees
+  // Half way, 45 degrees: the square's bounding box is sqrt(2) times its side.
+  const cv::Rect2d middle = *rotate.box(truth[5], size, 5);
+  EXPECT_NEAR(middle.width, 20.0 * std::sqrt(2.0), 1e-6);
+  // The pixels follow the truth: a bright square at the last box is found where box() says.
+  cv::Mat frame(size, CV_8UC3, cv::Scalar::all(0));
+  frame(cv::Rect(*truth[10])).setTo(cv::Scalar::all(255));
+  EXPECT_EQ(cv::norm(rotate.apply(frame, 0), frame, cv::NORM_INF), 0.0);
+  const cv::Mat out = rotate.apply(frame, 10);
+  ASSERT_EQ(out.size(), size);
+  cv::Mat grey, mask;
+  cv::cvtColor(out, grey, cv::COLOR_BGR2GRAY);
+  cv::threshold(grey, mask, 127, 255, cv::THRESH_BINARY);
+  const cv::Rect bright = cv::boundingRect(mask);
+  EXPECT_NEAR(bright.x, last.x, 1.0);
+  EXPECT_NEAR(bright.y, last.y, 1.0);
+  EXPECT_NEAR(bright.width, last.width, 1.5);
+  // Clockwise on screen: the part of the frame right of the middle goes below it.
+  cv::Mat marked(size, CV_8UC3, cv::Scalar::all(0));
+  marked(cv::Rect(170, 95, 10, 10)).setTo(cv::Scalar::all(255));
+  cv::cvtColor(rotate.apply(marked, 10), grey, cv::COLOR_BGR2GRAY);
+  cv::threshold(grey, mask, 127, 255, cv::THRESH_BINARY);
+  const cv::Rect turned = cv::boundingRect(mask);
+  EXPECT_NEAR(turned.x + 0.5 * turned.width, 100.0, 1.5);
+  EXPECT_NEAR(turned.y + 0.5 * turned.height, 175.0, 1.5);
+  // A target that would leave the view turned by 90 degrees gets a smaller turn.
+  const Truth wide = {cv::Rect2d{0, 90, 20, 20}, cv::Rect2d{180, 90, 20, 20}};
+  const cv::Size flat{200, 120};
+  ASSERT_TRUE(rotate.fit(wide, flat).is_ok());
+  const cv::Rect2d end = *rotate.box(wide[1], flat, 1);
+  EXPECT_GE(end.y + 0.5 * end.height, 0.0);
+  EXPECT_LE(end.y + 0.5 * end.height, 120.0);
+  EXPECT_GT(end.y + 0.5 * end.height, 100.0 + 1.0);  // turned a little, clockwise: the right end goes down
+  EXPECT_FALSE(rotate.fit(Truth{std::nullopt}, size).is_ok());
 }
 
 TEST(EvalDegrade, ReverseAndFastReorderTheFramesInTheOrderOfTheChain) {

@@ -42,7 +42,7 @@ cv::Rect2d perturb(const cv::Rect2d& box, const SrePerturbation& p) {
 }
 
 std::vector<std::string> degrade_names() {
-  return {"noise", "blur", "dark", "jpeg", "half", "double", "gray", "occlude", "reverse", "fast", "edge", "zoom"};
+  return {"noise", "blur", "dark", "jpeg", "half", "double", "gray", "occlude", "reverse", "fast", "edge", "zoom", "rotate"};
 }
 
 bool reorders_frames(std::string_view kind) { return kind == "reverse" || kind == "fast"; }
@@ -140,6 +140,29 @@ cv::Rect2d zoomed(const cv::Rect2d& b, const Crop& c) {
   return {(b.x - c.origin.x) / c.scale, (b.y - c.origin.y) / c.scale, b.width / c.scale, b.height / c.scale};
 }
 
+// The turn of played frame `index` of `frames`: the frame's pixel-centre coordinates p go to
+// about + R(a) (p - about), a = end * index / (frames - 1), clockwise on screen.
+cv::Matx23d turn_map(const cv::Point2d& about, double end, std::size_t frames, std::size_t index) {
+  const double a = frames > 1 ? end * double(std::min(index, frames - 1)) / double(frames - 1) : 0.0;
+  const double c = std::cos(a), s = std::sin(a);
+  return {c, -s, about.x - c * about.x + s * about.y, s, c, about.y - s * about.x - c * about.y};
+}
+
+// The upright bounding box of `b` (edge coordinates) turned by `m` (pixel-centre coordinates).
+cv::Rect2d turned(const cv::Rect2d& b, const cv::Matx23d& m) {
+  double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300;
+  for (const cv::Point2d& p : {b.tl(), cv::Point2d{b.x + b.width, b.y}, b.br(), cv::Point2d{b.x, b.y + b.height}}) {
+    // Edge to pixel-centre coordinates and back: the map acts on pixel centres.
+    const double x = m(0, 0) * (p.x - 0.5) + m(0, 1) * (p.y - 0.5) + m(0, 2) + 0.5;
+    const double y = m(1, 0) * (p.x - 0.5) + m(1, 1) * (p.y - 0.5) + m(1, 2) + 0.5;
+    x0 = std::min(x0, x);
+    y0 = std::min(y0, y);
+    x1 = std::max(x1, x);
+    y1 = std::max(y1, y);
+  }
+  return {x0, y0, x1 - x0, y1 - y0};
+}
+
 bool inside(const cv::Rect2d& b, const cv::Size& size) {
   constexpr double kSlack = 1e-6;
   return b.x >= -kSlack && b.y >= -kSlack && b.x + b.width <= size.width + kSlack && b.y + b.height <= size.height + kSlack;
@@ -173,7 +196,7 @@ cv::Mat Degradation::apply(const cv::Mat& frame, std::size_t index, const std::o
                            std::size_t since_start) const {
   cv::Mat out = frame;
   std::optional<cv::Rect2d> box = truth;  // in the coordinates of `out`
-  std::size_t edges = 0, zooms = 0;
+  std::size_t edges = 0, zooms = 0, turns = 0;
   for (const std::string& kind : kinds_) {
     if (reorders_frames(kind)) continue;  // the order, not the pixels (order())
     cv::Mat next;
@@ -218,6 +241,11 @@ cv::Mat Degradation::apply(const cv::Mat& frame, std::size_t index, const std::o
       const cv::Matx23d to_frame(1.0 / s, 0.0, -(c.origin.x + 0.5 * (s - 1.0)) / s, 0.0, 1.0 / s,
                                  -(c.origin.y + 0.5 * (s - 1.0)) / s);
       cv::warpAffine(out, next, to_frame, out.size(), cv::INTER_LINEAR, cv::BORDER_REPLICATE);
+    } else if (kind == "rotate") {
+      const Turn& t = turn(turns++);
+      const cv::Matx23d m = turn_map(t.about, t.end, t.frames, index);
+      if (box) box = turned(*box, m);
+      cv::warpAffine(out, next, m, out.size(), cv::INTER_LINEAR, cv::BORDER_REPLICATE);
     } else if (kind == "gray") {
       // The grey level in every channel: what a grey sequence decodes to as colour (most of OTB's).
       if (out.channels() >= 3) {
@@ -253,14 +281,22 @@ const Degradation::Zoom& Degradation::zoom(std::size_t k) const {
   return zooms_[k];
 }
 
+const Degradation::Turn& Degradation::turn(std::size_t k) const {
+  if (k >= turns_.size()) throw std::logic_error("degradation " + spec() + ": fit() it to the sequence first");
+  return turns_[k];
+}
+
 Status Degradation::fit(const Truth& played, const cv::Size& original) {
   windows_.clear();
   zooms_.clear();
-  const bool needs_fit = std::any_of(kinds_.begin(), kinds_.end(), [](const std::string& k) { return k == "edge" || k == "zoom"; });
+  turns_.clear();
+  const bool needs_fit = std::any_of(kinds_.begin(), kinds_.end(), [](const std::string& k) {
+    return k == "edge" || k == "zoom" || k == "rotate";
+  });
   if (!needs_fit) return Status::ok();
   std::size_t start = 0;
   while (start < played.size() && !played[start]) ++start;
-  if (start >= played.size()) return Status::error("edge, zoom: no ground-truth box to fit to");
+  if (start >= played.size()) return Status::error("edge, zoom, rotate: no ground-truth box to fit to");
   // Walk the chain with the truth in each step's coordinates.
   Truth boxes = played;
   cv::Size s = original;
@@ -303,6 +339,35 @@ Status Degradation::fit(const Truth& played, const cv::Size& original) {
         if (boxes[k]) boxes[k] = zoomed(*boxes[k], zoom_crop(z.about, z.end, z.frames, k, s));
       }
       zooms_.push_back(z);
+    } else if (kind == "rotate") {
+      double left = s.width, right = 0.0, top = s.height, bottom = 0.0;
+      for (const std::optional<cv::Rect2d>& b : boxes) {
+        if (!b) continue;
+        left = std::min(left, b->x + b->width / 2);
+        right = std::max(right, b->x + b->width / 2);
+        top = std::min(top, b->y + b->height / 2);
+        bottom = std::max(bottom, b->y + b->height / 2);
+      }
+      // The middle of the centres, in pixel-centre coordinates.
+      Turn t{{0.5 * (left + right) - 0.5, 0.5 * (top + bottom) - 0.5}, 10.0 * CV_PI / 180.0, boxes.size()};
+      const cv::Rect2d view{0.0, 0.0, double(s.width), double(s.height)};
+      for (int degrees = 90; degrees > 10; --degrees) {  // the largest turn that keeps every target in view
+        bool in_view = true;
+        for (std::size_t k = 0; k < boxes.size() && in_view; ++k) {
+          if (!boxes[k]) continue;
+          const cv::Rect2d b = turned(*boxes[k], turn_map(t.about, degrees * CV_PI / 180.0, t.frames, k));
+          const cv::Point2d c{b.x + 0.5 * b.width, b.y + 0.5 * b.height};
+          in_view = view.contains(c) && (b & view).area() >= 0.5 * b.area();
+        }
+        if (in_view) {
+          t.end = degrees * CV_PI / 180.0;
+          break;
+        }
+      }
+      for (std::size_t k = 0; k < boxes.size(); ++k) {
+        if (boxes[k]) boxes[k] = turned(*boxes[k], turn_map(t.about, t.end, t.frames, k));
+      }
+      turns_.push_back(t);
     }
   }
   return Status::ok();
@@ -328,7 +393,7 @@ std::optional<cv::Rect2d> Degradation::box(const std::optional<cv::Rect2d>& box,
   if (!box) return std::nullopt;
   std::optional<cv::Rect2d> b = box;
   cv::Size s = original;
-  std::size_t edges = 0, zooms = 0;
+  std::size_t edges = 0, zooms = 0, turns = 0;
   for (const std::string& kind : kinds_) {
     if (resizes(kind)) {
       const cv::Size h = resized_size(kind, s);
@@ -342,6 +407,10 @@ std::optional<cv::Rect2d> Degradation::box(const std::optional<cv::Rect2d>& box,
     } else if (kind == "zoom") {
       const Zoom& z = zoom(zooms++);
       b = in_window(zoomed(*b, zoom_crop(z.about, z.end, z.frames, index, s)), cv::Rect({0, 0}, s));
+      if (!b) return std::nullopt;
+    } else if (kind == "rotate") {
+      const Turn& t = turn(turns++);
+      b = in_window(turned(*b, turn_map(t.about, t.end, t.frames, index)), cv::Rect({0, 0}, s));
       if (!b) return std::nullopt;
     }
   }

@@ -14,7 +14,8 @@
 //        "edge" cuts every frame to a window fitted to the sequence (fit()), so that the target
 //        reaches the view's edge and half of it leaves the view (OTB's out-of-view); "zoom" zooms
 //        in steadily over the sequence, so that the target grows up to twice its size (OTB's scale
-//        variation).
+//        variation); "rotate" turns the view steadily, up to 90 degrees (OTB's in-plane rotation;
+//        a down-looking camera on a yawing vehicle).
 #include <opencv2/core.hpp>
 
 #include <cstddef>
@@ -63,6 +64,11 @@ class Degradation {
   //   size, about the middle of the range of the truth's centres (moved inside the frame), scaled
   //   back to the frame's size: the target grows steadily, by 1 / s_end at the last frame. s_end is
   //   the smallest of 0.5, 0.51, ..., 1 that keeps every box wholly in its crop.
+  // - rotate: played frame k of n is turned by a_k = a_end k / (n - 1) clockwise on screen about
+  //   the middle of the range of the truth's centres, the frame's size kept (outside it the
+  //   border is replicated); the truth is the upright bounding box of the turned box, as OTB marks
+  //   a turned target. a_end is the largest of 90, 89, ..., 10 degrees that keeps every box's
+  //   centre in view and at least half of its bounding box; 10 when none does.
   // An error when `played` has no box.
   Status fit(const Truth& played, const cv::Size& original);
   [[nodiscard]] std::string spec() const;  // "noise,half"; "" when empty
@@ -89,10 +95,17 @@ class Degradation {
     double end = 1.0;    // s_end
     std::size_t frames = 1;
   };
+  struct Turn {
+    cv::Point2d about;  // the fixed point (pixel-centre coordinates of the frame the turn sees)
+    double end = 0.0;   // a_end, radians
+    std::size_t frames = 1;
+  };
   std::vector<cv::Rect> windows_;  // of each "edge", in chain order (fit())
   std::vector<Zoom> zooms_;        // of each "zoom", in chain order (fit())
+  std::vector<Turn> turns_;        // of each "rotate", in chain order (fit())
   [[nodiscard]] const cv::Rect& window(std::size_t edge) const;
   [[nodiscard]] const Zoom& zoom(std::size_t k) const;
+  [[nodiscard]] const Turn& turn(std::size_t k) const;
 };
 
 // noise (gaussian, sigma 10 grey levels), blur (gaussian 5x5), dark (x0.5 brightness), jpeg
@@ -104,7 +117,9 @@ class Degradation {
 // reverse (the last frame first, so the tracker starts from the last box) and fast (every second
 // frame, from the first), which leave the pixels alone; edge (every frame cut to the window fit()
 // chose, the ground truth shifted into it and cut to it); zoom (a steady zoom into the frame, up to
-// 2x at the last frame, the target kept in view; the ground truth scaled with it).
+// 2x at the last frame, the target kept in view; the ground truth scaled with it); rotate (a steady
+// turn of the view, up to 90 degrees at the last frame; the ground truth the turned box's upright
+// bounding box).
 std::vector<std::string> degrade_names();
 // Whether `kind` reorders the frames (reverse, fast) rather than changing each one.
 bool reorders_frames(std::string_view kind);

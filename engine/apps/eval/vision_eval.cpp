@@ -217,16 +217,29 @@ class Dat final : public Method {
 
 // "dat" is DAT with its default tracker (bacf: our KCF with the background-aware filter),
 // "dat-<tracker>" DAT with that tracker (dat-kcf, dat-bacf, dat-struck, dat-opencv-kcf,
-// dat-opencv-csrt), and a plain tracker name is that tracker alone.
+// dat-opencv-csrt), and a plain tracker name is that tracker alone. A "+rot" suffix on a name whose
+// tracker is our KCF (dat, dat-kcf, dat-bacf, kcf, bacf) turns its rotation filter on.
 // verbose: DAT prints its start-up note (the robustness runs repeat the plain run's start quietly).
-std::unique_ptr<Method> make_method(const std::string& name, bool verbose = true) {
+constexpr std::string_view kRotationSuffix = "+rot";
+
+std::unique_ptr<Method> make_method(std::string name, bool verbose = true) {
+  const bool rotation = name.size() > kRotationSuffix.size() &&
+                        name.compare(name.size() - kRotationSuffix.size(), kRotationSuffix.size(), kRotationSuffix) == 0;
+  if (rotation) name.resize(name.size() - kRotationSuffix.size());
+  vision::TrackerOptions options;
+  options.kcf.rotation.enabled = rotation;
+  options.bacf.rotation.enabled = rotation;
   if (name == "dat" || name.rfind("dat-", 0) == 0) {
     vision::TargetTrackerConfig config;
     if (name != "dat") config.tracker = name.substr(4);
     if (!vision::is_tracker_name(config.tracker)) return nullptr;
+    if (rotation && config.tracker != "kcf" && config.tracker != "bacf") return nullptr;
+    config.trackers.kcf.rotation.enabled = rotation;
+    config.trackers.bacf.rotation.enabled = rotation;
     return std::make_unique<Dat>(config, verbose);
   }
-  superion::Result<std::unique_ptr<vision::Tracker>> tracker = vision::make_tracker(name);
+  if (rotation && name != "kcf" && name != "bacf") return nullptr;
+  superion::Result<std::unique_ptr<vision::Tracker>> tracker = vision::make_tracker(name, options);
   if (!tracker) return nullptr;
   return std::make_unique<PlainTracker>(std::move(tracker).value());
 }
@@ -235,6 +248,7 @@ std::vector<std::string> method_names() {
   std::vector<std::string> names{"dat"};
   for (const std::string& t : vision::tracker_names()) names.push_back("dat-" + t);
   for (const std::string& t : vision::tracker_names()) names.push_back(t);
+  for (const char* t : {"dat", "dat-kcf", "dat-bacf", "kcf", "bacf"}) names.push_back(std::string(t) + "+rot");
   return names;
 }
 
@@ -294,7 +308,7 @@ Sequence load_sequence(const TrackArgs& args) {
   }
   if (!seq.degrade.empty()) {
     // reverse, fast: the copy's frames, and their truth, in the order it plays them; then the chain
-    // fitted to that truth (edge, zoom) and the truth in the degraded frames' coordinates (OTB
+    // fitted to that truth (edge, zoom, rotate) and the truth in the degraded frames' coordinates (OTB
     // frames all have one size).
     const std::vector<std::size_t> order = seq.degrade.order(available);
     std::vector<fs::path> played_images;
@@ -871,7 +885,8 @@ void add_vision_commands(CLI::App& app) {
   track->add_option("--gt", track_args->groundtruth, "ground-truth file (default DIR/groundtruth_rect.txt)");
   track->add_option("--tracker", track_args->trackers,
                     "tracker(s), repeat or comma-separate: dat (DAT with bacf), dat-<tracker>, kcf, bacf (our KCF with the "
-                    "background-aware filter), struck, opencv-kcf, opencv-csrt")
+                    "background-aware filter), struck, opencv-kcf, opencv-csrt; +rot after dat, dat-kcf, dat-bacf, kcf "
+                    "or bacf turns on our KCF's rotation filter (dat+rot)")
       ->required();
   track->add_flag("--tre", track_args->tre,
                   "also OTB temporal robustness: runs from 0, 10 %, ..., 70 % of the sequence to its end (mean AUC)");
@@ -880,7 +895,8 @@ void add_vision_commands(CLI::App& app) {
   track->add_option("--degrade", track_args->degrade,
                     "track a degraded copy made in memory: noise, blur, dark, jpeg, half, double (twice the resolution), "
                     "gray, occlude (8 of every 40 frames), reverse (played backwards), fast (every second frame), edge (cut so the target half leaves the "
-                    "view), zoom (a steady zoom in, the target up to twice its size); comma-separate to chain");
+                    "view), zoom (a steady zoom in, the target up to twice its size), rotate (a steady turn of the view, "
+                    "up to 90 degrees); comma-separate to chain");
   track->add_option("--baseline", track_args->baseline, "tracker the others are compared with (several trackers)");
   track->add_option("--boxes", track_args->boxes_dir,
                     "write each tracker's boxes of the plain run to DIR/<tracker>.txt (OTB format, 1-based x,y,w,h), and "
