@@ -136,5 +136,31 @@ TEST(SimVehicle, DriftsWithTheCurrentAndIgnoresNonFiniteCommands) {
   EXPECT_NEAR(v.T_world_robot().translation().x(), 0.0, 1e-9);
 }
 
+TEST(SimVehicle, AYawDisturbanceTurnsItUnlessCountered) {
+  VehicleModelConfig cfg;
+  cfg.yaw_disturbance_rad_s = 0.05;
+  const auto yaw = [](const VehicleModel& v) {
+    const Eigen::Vector3d x = v.T_world_robot().linear().col(0);
+    return std::atan2(x.y(), x.x());
+  };
+  VehicleModel drifting{cfg, Eigen::Isometry3d::Identity()};
+  for (double t = 0; t < 10; t += 0.05) drifting.step(0.05, t);
+  EXPECT_NEAR(yaw(drifting), 0.5, 1e-6);  // to starboard (NED: about down)
+  EXPECT_NEAR(drifting.T_world_robot().translation().norm(), 0.0, 1e-9);
+  // A yaw-rate command of the opposite sign holds the heading once the lag has settled.
+  VehicleModel countered{cfg, Eigen::Isometry3d::Identity()};
+  Twist6 cmd = Twist6::Zero();
+  cmd[5] = -0.05;
+  for (double t = 0; t < 10; t += 0.05) {
+    countered.command(cmd, t);
+    countered.step(0.05, t);
+  }
+  EXPECT_NEAR(yaw(countered), 0.05 * 0.8, 0.01);  // what the 0.8 s lag let through
+  cfg.yaw_disturbance_rad_s = 1.0;
+  EXPECT_THROW(cfg.validate(), std::invalid_argument);
+  cfg.yaw_disturbance_rad_s = std::nan("");
+  EXPECT_THROW(cfg.validate(), std::invalid_argument);
+}
+
 }  // namespace
 }  // namespace superion::sim

@@ -16,6 +16,9 @@ void VehicleModelConfig::validate() const {
   if (!current_world_m_s.allFinite() || current_world_m_s.norm() > 3) {
     throw std::invalid_argument("sim.vehicle.current_m_s: must be finite and below 3 m/s");
   }
+  if (!std::isfinite(yaw_disturbance_rad_s) || std::abs(yaw_disturbance_rad_s) > 0.5) {
+    throw std::invalid_argument("sim.vehicle.yaw_disturbance_rad_s: must be finite and within +-0.5 rad/s");
+  }
   if (!(command_timeout_s > 0 && command_timeout_s <= 10)) {
     throw std::invalid_argument("sim.vehicle.command_timeout_s: must be in (0, 10] s");
   }
@@ -49,6 +52,12 @@ void VehicleModel::step(double dt_s, double now_s) {
   T_world_robot_.translation() += (R * velocity_.head<3>() + config_.current_world_m_s) * dt_s;
   const Eigen::Vector3d omega = velocity_.tail<3>() * dt_s;  // body rates
   if (omega.norm() > 0) T_world_robot_.linear() = R * Eigen::AngleAxisd(omega.norm(), omega.normalized()).toRotationMatrix();
+  // The disturbance turns the vehicle about the world's vertical (NED: down, so positive is to starboard).
+  if (config_.yaw_disturbance_rad_s != 0.0) {
+    T_world_robot_.linear() =
+        Eigen::AngleAxisd(config_.yaw_disturbance_rad_s * dt_s, Eigen::Vector3d::UnitZ()).toRotationMatrix() *
+        T_world_robot_.linear();
+  }
   // Held level: remove roll and pitch that were not commanded (a passively stable vehicle).
   if (std::abs(target[3]) < 1e-9 && std::abs(target[4]) < 1e-9) {
     const Eigen::Vector3d x = T_world_robot_.linear().col(0);

@@ -58,6 +58,7 @@ struct Options {
   double start_altitude_m = 3.2;
   double start_yaw_deg = 20;
   double current_east_m_s = 0.0;
+  double yaw_drift_deg_s = 0.0;
   std::string models_dir = "models";
   std::string model = "amphora";
   std::uint64_t seed = 1;
@@ -81,6 +82,7 @@ void run_auv(const Options& o, transport::Participant& p) {
   sim::VehicleModelConfig vc;
   vc.command_timeout_s = o.command_timeout_s;
   vc.current_world_m_s = {0.0, o.current_east_m_s, 0.0};
+  vc.yaw_disturbance_rad_s = o.yaw_drift_deg_s * M_PI / 180.0;
   Eigen::Isometry3d start = Eigen::Isometry3d::Identity();
   start.linear() = Eigen::AngleAxisd(o.start_yaw_deg * M_PI / 180.0, Eigen::Vector3d::UnitZ()).toRotationMatrix();
   // Place the robot so that its camera (not its origin) has the requested offset from the target.
@@ -250,6 +252,8 @@ int main(int argc, char** argv) {
   app.add_option("--start-altitude", o.start_altitude_m, "AUV start altitude (m)")->check(CLI::Range(0.5, 30.0));
   app.add_option("--start-yaw", o.start_yaw_deg, "AUV start heading (deg)");
   app.add_option("--current-east", o.current_east_m_s, "ocean current towards east (m/s)")->check(CLI::Range(-1.0, 1.0));
+  app.add_option("--yaw-drift", o.yaw_drift_deg_s, "a steady yaw disturbance the vehicle must counter (deg/s, + to starboard)")
+      ->check(CLI::Range(-20.0, 20.0));
   app.add_option("--models-dir", o.models_dir, "model library folder")->capture_default_str();
   app.add_option("--model", o.model, "the H-ROV's target model")->capture_default_str();
   app.add_option("--seed", o.seed, "world seed");

@@ -1,6 +1,7 @@
 #pragma once
 // A vehicle whose body velocity follows the commanded one with a first-order lag per degree of
-// freedom, drifting with a constant ocean current; roll and pitch are held level unless
+// freedom, drifting with a constant ocean current and turned by a constant yaw disturbance (a
+// tether's pull, an uneven current on the hull); roll and pitch are held level unless
 // commanded. Like a real vehicle controller it refuses a command older than command_timeout_s
 // (and stops when commands stop coming): the safety net when the engine dies.
 #include <Eigen/Geometry>
@@ -12,6 +13,7 @@ using Twist6 = Eigen::Matrix<double, 6, 1>;  // surge, sway, heave (m/s), roll, 
 struct VehicleModelConfig {
   Twist6 time_constant_s = (Twist6() << 1.0, 1.2, 0.8, 0.5, 0.5, 0.8).finished();
   Eigen::Vector3d current_world_m_s = Eigen::Vector3d::Zero();  // NED
+  double yaw_disturbance_rad_s = 0.0;  // added to the yaw rate, positive to starboard; |.| <= 0.5
   double command_timeout_s = 0.5;
   Twist6 max_velocity = (Twist6() << 1.0, 0.6, 0.6, 0.3, 0.3, 0.6).finished();
   void validate() const;
