@@ -9,6 +9,7 @@ auv:
   preview: {rate_hz: 5, width_px: 320, jpeg_quality: 70}
   dat:
     tracker: kcf             # our HOG+Lab KCF with scale estimation; here the servo settles closer than with bacf (docs/vision.md)
+    rotation: true           # the down-looking camera sees the vehicle's yaw as the target's turn: the corners turn with it
     phog_loss_threshold: 0.8
     working_scale: 1.0       # the simulated target is small at 3 m: SIFT on the full frame
   ibvs:

@@ -23,7 +23,10 @@ auv:
   control_rate_hz: 10
   max_frame_age_s: 0.5
   preview: {rate_hz: 5, width_px: 320, jpeg_quality: 70}
-  dat: {tracker: kcf, phog_loss_threshold: 0.8}   # our KCF (HOG + Lab, scale, confidence): docs/vision.md
+  # Our KCF (HOG + Lab, scale, confidence) with its rotation filter: the down-looking camera sees the
+  # vehicle's yaw as the target's turn, and the servo holds the heading on the turned corners
+  # (docs/vision.md, "The rotation filter"). For a forward-looking camera, rotation: false.
+  dat: {tracker: kcf, rotation: true, phog_loss_threshold: 0.8}
   ibvs:
     camera: {fx_px: 500, fy_px: 500, cx_px: 320, cy_px: 240, width_px: 640, height_px: 480}
     camera_mount: {translation_m: [0.6, 0.0, 0.2], rpy_deg: [0, 0, 90]}   # T_robot_camera

@@ -30,6 +30,7 @@ TEST(EngineConfig, TheSimulationConfigurationLoads) {
   EXPECT_TRUE(c.auv);
   EXPECT_TRUE(c.hrov);
   EXPECT_EQ(c.auv_config.dat.tracker, "kcf");
+  EXPECT_TRUE(c.auv_config.dat.trackers.kcf.rotation.enabled);  // the down-looking camera
   EXPECT_DOUBLE_EQ(c.auv_config.ibvs.desired.width_fraction, 0.2);
   EXPECT_EQ(c.hrov_config.model, "amphora");
 }
@@ -61,6 +62,16 @@ TEST(EngineConfig, OutOfRangeValuesNameTheKey) {
   EXPECT_THAT(error_of("engine: {roles: [boat]}\n"), HasSubstr("engine.roles"));
   EXPECT_THAT(error_of("engine: {}\n"), HasSubstr("at least one of auv, hrov"));
   EXPECT_THAT(error_of("auv: [1, 2\n"), HasSubstr("not valid YAML"));
+}
+
+TEST(EngineConfig, TheRotationFilterIsOnlyForOurKcf) {
+  const EngineConfig off = parse_engine_config("auv: {dat: {tracker: kcf}}\n", "t", SUPERION_SOURCE_DIR);
+  EXPECT_FALSE(off.auv_config.dat.trackers.kcf.rotation.enabled);
+  const EngineConfig on = parse_engine_config("auv: {dat: {tracker: bacf, rotation: true}}\n", "t", SUPERION_SOURCE_DIR);
+  EXPECT_TRUE(on.auv_config.dat.trackers.kcf.rotation.enabled);
+  EXPECT_TRUE(on.auv_config.dat.trackers.bacf.rotation.enabled);
+  EXPECT_THAT(error_of("auv: {dat: {tracker: struck, rotation: true}}\n"), HasSubstr("auv.dat.rotation"));
+  EXPECT_THAT(error_of("auv: {dat: {rotation: often}}\n"), HasSubstr("auv.dat.rotation"));
 }
 
 TEST(EngineConfig, LockMemoryIsOffByDefaultAndABoolean) {

@@ -4,8 +4,14 @@
 #include <gtest/gtest.h>
 #include <signal.h>
 
+#include <unistd.h>
+
 #include <chrono>
 #include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <sstream>
 #include <thread>
 
 #include "child_process.h"
@@ -197,6 +203,100 @@ TEST(EngineSystem, KillingTheEngineMidServoStopsTheVehicle) {
   const auto after = wait_for(nav, 5s);
   ASSERT_TRUE(after);
   EXPECT_LT(speed(*after), std::max(0.01, 0.1 * at_kill)) << "still moving 4 s after the engine died";
+}
+
+// The target's turn in the image: the angle of its top edge (TL to TR), degrees.
+double image_turn_deg(const msg::TrackState& s) {
+  return std::atan2(s.corners[1].y - s.corners[0].y, s.corners[1].x - s.corners[0].x) * 180.0 / M_PI;
+}
+
+struct Turns {
+  double truth_deg = 0.0;                // the target's, from the simulator's truth
+  std::optional<double> tracked_deg;    // the tracked corners' (the ROI drawn upright: 0 at the start)
+};
+
+// The simulated AUV turned by a steady yaw disturbance of 2 deg/s while it servos on the target,
+// the engine tracking with our KCF's rotation filter on or off. The target's turn in the image
+// 25 s after servoing engaged, relative to its turn when the ROI was drawn; nullopt when the target
+// left the view.
+std::optional<Turns> turn_after_servoing(int domain, bool rotation) {
+  // config/sim.yaml with the rotation filter set and the model library named absolutely.
+  std::ifstream in(src("config/sim.yaml"));
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string yaml = text.str();
+  yaml.replace(yaml.find("  dat:\n"), 7, std::string("  dat:\n    rotation: ") + (rotation ? "true" : "false") + "\n");
+  yaml.replace(yaml.find("../models"), 9, src("models"));
+  const std::filesystem::path config = std::filesystem::temp_directory_path() /
+                                       ("superion-rotation-" + std::to_string(getpid()) + "-" + std::to_string(domain) + ".yaml");
+  std::ofstream(config) << yaml;
+  auto sim = std::make_unique<ChildProcess>(std::vector<std::string>{bin("superion-sim"), "-d", std::to_string(domain), "--no-hrov",
+                                                                     "--yaw-drift", "2"});
+  auto engine = std::make_unique<ChildProcess>(
+      std::vector<std::string>{bin("superion-engine"), "-d", std::to_string(domain), "-c", config.string()});
+  transport::Participant p(domain, "engine_process_test");
+  TestOperator op(p);
+  transport::Reader<msg::TrackState> truth(p, "rt/superion/sim/auv_target", transport::Qos::sensor(2));
+  transport::Reader<msg::CompressedImage> preview(p, transport::topics::kAuvPreview, transport::Qos::sensor(1));
+  transport::Reader<msg::TrackState> tracked(p, transport::topics::kAuvTrackState, transport::Qos::state());
+  const auto cleanup = [&] { std::filesystem::remove(config); };
+  if (!wait_for(preview, 60s)) {
+    cleanup();
+    ADD_FAILURE() << "the engine shows no camera";
+    return std::nullopt;
+  }
+  std::optional<msg::CommandAck> a;
+  double start_turn = 0.0;
+  for (std::uint64_t id = 1; id < 20 && !(a && a->accepted); ++id) {
+    const auto t = wait_for<msg::TrackState>(truth, 10s, [](const msg::TrackState& s) { return s.mode != msg::TrackMode::lost; });
+    if (!t) break;
+    float x0 = 1e9F, y0 = 1e9F, x1 = -1e9F, y1 = -1e9F;
+    for (const auto& c : t->corners) x0 = std::min(x0, c.x), y0 = std::min(y0, c.y), x1 = std::max(x1, c.x), y1 = std::max(y1, c.y);
+    msg::OperatorCommand roi;
+    roi.kind = msg::CommandKind::select_roi;
+    roi.roi = {x0, y0, x1 - x0, y1 - y0};
+    roi.roi_frame_stamp = t->header.stamp;
+    start_turn = image_turn_deg(*t);
+    a = op.send(roi, id);
+  }
+  cleanup();
+  if (!(a && a->accepted)) {
+    ADD_FAILURE() << "ROI refused: " << (a ? a->reason : "no answer");
+    return std::nullopt;
+  }
+  msg::OperatorCommand engage;
+  engage.kind = msg::CommandKind::engage_servo;
+  const auto engaged = op.send(engage, 100);
+  if (!(engaged && engaged->accepted)) {
+    ADD_FAILURE() << "engage refused: " << (engaged ? engaged->reason : "no answer");
+    return std::nullopt;
+  }
+  std::this_thread::sleep_for(25s);
+  const auto end = wait_for(truth, 5s);
+  const auto seen = wait_for<msg::TrackState>(tracked, 5s, [](const msg::TrackState& s) { return s.mode != msg::TrackMode::lost; });
+  if (!end || end->mode == msg::TrackMode::lost) return std::nullopt;
+  Turns turns{std::remainder(image_turn_deg(*end) - start_turn, 360.0), std::nullopt};
+  if (seen) turns.tracked_deg = image_turn_deg(*seen);
+  return turns;
+}
+
+TEST(EngineSystem, WithTheRotationFilterTheServoHoldsTheHeadingAgainstAYawDisturbance) {
+  // With it, the tracked corners turn with the target and the servo's yaw (with its integral)
+  // cancels the disturbance.
+  const std::optional<Turns> held = turn_after_servoing(84, true);
+  ASSERT_TRUE(held) << "the target left the view";
+  EXPECT_LT(std::abs(held->truth_deg), 3.0);
+  ASSERT_TRUE(held->tracked_deg) << "no tracked frame at the end";
+  EXPECT_NEAR(*held->tracked_deg, held->truth_deg, 1.5);  // the corners turn as the target does
+  // Without it, the tracked box stays upright whatever the target does: the yaw error is zero and
+  // the disturbance turns the vehicle on (50 degrees in 25 s, less what detections catch).
+  const std::optional<Turns> drifted = turn_after_servoing(85, false);
+  std::cout << "target's turn after 25 s: " << held->truth_deg << " deg (tracked " << *held->tracked_deg
+            << ") with the rotation filter, "
+            << (drifted ? std::to_string(drifted->truth_deg) + " deg" : std::string("out of view")) << " without\n";
+  if (drifted) {
+    EXPECT_GT(std::abs(drifted->truth_deg), 15.0);
+  }
 }
 
 TEST(EngineSystem, TheSimulatedVehicleFollowsACola2BodyVelocityRequest) {
