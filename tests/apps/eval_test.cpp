@@ -266,6 +266,14 @@ TEST(EvalDegrade, EdgeCutsTheViewWhereTheTargetTravels) {
   EXPECT_EQ(noise.size(size), size);
 }
 
+// The bounding box of a BGR frame's bright pixels (above mid-grey).
+cv::Rect bright_box(const cv::Mat& bgr) {
+  cv::Mat grey, mask;
+  cv::cvtColor(bgr, grey, cv::COLOR_BGR2GRAY);
+  cv::threshold(grey, mask, 127, 255, cv::THRESH_BINARY);
+  return cv::boundingRect(mask);
+}
+
 TEST(EvalDegrade, ZoomEnlargesTheTargetSteadilyAndKeepsItInView) {
   const cv::Size size{200, 100};
   // Centres from x 60 to 140 (middle 100), y 50: the zoom is about (100, 50).
@@ -300,10 +308,7 @@ TEST(EvalDegrade, ZoomEnlargesTheTargetSteadilyAndKeepsItInView) {
   EXPECT_EQ(cv::norm(zoom.apply(frame, 0), frame, cv::NORM_INF), 0.0);
   const cv::Mat out = zoom.apply(frame, 10);
   ASSERT_EQ(out.size(), size);
-  cv::Mat grey, mask;
-  cv::cvtColor(out, grey, cv::COLOR_BGR2GRAY);
-  cv::threshold(grey, mask, 127, 255, cv::THRESH_BINARY);
-  const cv::Rect bright = cv::boundingRect(mask);
+  const cv::Rect bright = bright_box(out);
   EXPECT_NEAR(bright.x, last.x, 1.0);
   EXPECT_NEAR(bright.y, last.y, 1.0);
   EXPECT_NEAR(bright.width, last.width, 1.5);
@@ -340,19 +345,14 @@ TEST(EvalDegrade, RotateTurnsTheViewSteadilyAndMarksTheTurnedTargetsBoundingBox)
   EXPECT_EQ(cv::norm(rotate.apply(frame, 0), frame, cv::NORM_INF), 0.0);
   const cv::Mat out = rotate.apply(frame, 10);
   ASSERT_EQ(out.size(), size);
-  cv::Mat grey, mask;
-  cv::cvtColor(out, grey, cv::COLOR_BGR2GRAY);
-  cv::threshold(grey, mask, 127, 255, cv::THRESH_BINARY);
-  const cv::Rect bright = cv::boundingRect(mask);
+  const cv::Rect bright = bright_box(out);
   EXPECT_NEAR(bright.x, last.x, 1.0);
   EXPECT_NEAR(bright.y, last.y, 1.0);
   EXPECT_NEAR(bright.width, last.width, 1.5);
   // Clockwise on screen: the part of the frame right of the middle goes below it.
   cv::Mat marked(size, CV_8UC3, cv::Scalar::all(0));
   marked(cv::Rect(170, 95, 10, 10)).setTo(cv::Scalar::all(255));
-  cv::cvtColor(rotate.apply(marked, 10), grey, cv::COLOR_BGR2GRAY);
-  cv::threshold(grey, mask, 127, 255, cv::THRESH_BINARY);
-  const cv::Rect turned = cv::boundingRect(mask);
+  const cv::Rect turned = bright_box(rotate.apply(marked, 10));
   EXPECT_NEAR(turned.x + 0.5 * turned.width, 100.0, 1.5);
   EXPECT_NEAR(turned.y + 0.5 * turned.height, 175.0, 1.5);
   // A target that would leave the view turned by 90 degrees gets a smaller turn.

@@ -87,6 +87,26 @@ std::optional<T> wait_for(transport::Reader<T>& r, std::chrono::milliseconds tim
   return std::nullopt;
 }
 
+// The operator draws the ROI as the upright box of the simulator's true corners, until the engine
+// accepts one (it may not have the frame yet). The truth it was drawn on, or nullopt; `ack` holds
+// the last answer.
+std::optional<msg::TrackState> select_roi_from_truth(TestOperator& op, transport::Reader<msg::TrackState>& truth,
+                                                     std::optional<msg::CommandAck>& ack) {
+  for (std::uint64_t id = 1; id < 20; ++id) {
+    const auto t = wait_for<msg::TrackState>(truth, 10s, [](const msg::TrackState& s) { return s.mode != msg::TrackMode::lost; });
+    if (!t) return std::nullopt;
+    float x0 = 1e9F, y0 = 1e9F, x1 = -1e9F, y1 = -1e9F;
+    for (const auto& c : t->corners) x0 = std::min(x0, c.x), y0 = std::min(y0, c.y), x1 = std::max(x1, c.x), y1 = std::max(y1, c.y);
+    msg::OperatorCommand roi;
+    roi.kind = msg::CommandKind::select_roi;
+    roi.roi = {x0, y0, x1 - x0, y1 - y0};
+    roi.roi_frame_stamp = t->header.stamp;
+    ack = op.send(roi, id);
+    if (ack && ack->accepted) return t;
+  }
+  return std::nullopt;
+}
+
 TEST(EngineSystem, TheHeadlessDemoMissionSucceeds) {
   ChildProcess demo({bin("superion-demo"), "-d", "80", "--json", "--config", src("config/sim.yaml"), "--models-dir",
                      src("models"), "--timeout", "150"});
@@ -174,18 +194,7 @@ TEST(EngineSystem, KillingTheEngineMidServoStopsTheVehicle) {
   ASSERT_TRUE(wait_for(preview, 60s)) << "the engine shows no camera";
 
   std::optional<msg::CommandAck> a;
-  for (std::uint64_t id = 1; id < 20 && !(a && a->accepted); ++id) {
-    const auto t = wait_for<msg::TrackState>(truth, 10s, [](const msg::TrackState& s) { return s.mode != msg::TrackMode::lost; });
-    ASSERT_TRUE(t);
-    float x0 = 1e9F, y0 = 1e9F, x1 = -1e9F, y1 = -1e9F;
-    for (const auto& c : t->corners) x0 = std::min(x0, c.x), y0 = std::min(y0, c.y), x1 = std::max(x1, c.x), y1 = std::max(y1, c.y);
-    msg::OperatorCommand roi;
-    roi.kind = msg::CommandKind::select_roi;
-    roi.roi = {x0, y0, x1 - x0, y1 - y0};
-    roi.roi_frame_stamp = t->header.stamp;
-    a = op.send(roi, id);
-  }
-  ASSERT_TRUE(a && a->accepted) << (a ? a->reason : "no answer");
+  ASSERT_TRUE(select_roi_from_truth(op, truth, a)) << (a ? a->reason : "no answer");
   msg::OperatorCommand engage;
   engage.kind = msg::CommandKind::engage_servo;
   ASSERT_TRUE(op.send(engage, 100));
@@ -246,24 +255,13 @@ std::optional<Turns> turn_after_servoing(int domain, bool rotation) {
     return std::nullopt;
   }
   std::optional<msg::CommandAck> a;
-  double start_turn = 0.0;
-  for (std::uint64_t id = 1; id < 20 && !(a && a->accepted); ++id) {
-    const auto t = wait_for<msg::TrackState>(truth, 10s, [](const msg::TrackState& s) { return s.mode != msg::TrackMode::lost; });
-    if (!t) break;
-    float x0 = 1e9F, y0 = 1e9F, x1 = -1e9F, y1 = -1e9F;
-    for (const auto& c : t->corners) x0 = std::min(x0, c.x), y0 = std::min(y0, c.y), x1 = std::max(x1, c.x), y1 = std::max(y1, c.y);
-    msg::OperatorCommand roi;
-    roi.kind = msg::CommandKind::select_roi;
-    roi.roi = {x0, y0, x1 - x0, y1 - y0};
-    roi.roi_frame_stamp = t->header.stamp;
-    start_turn = image_turn_deg(*t);
-    a = op.send(roi, id);
-  }
+  const std::optional<msg::TrackState> drawn_on = select_roi_from_truth(op, truth, a);
   cleanup();
-  if (!(a && a->accepted)) {
+  if (!drawn_on) {
     ADD_FAILURE() << "ROI refused: " << (a ? a->reason : "no answer");
     return std::nullopt;
   }
+  const double start_turn = image_turn_deg(*drawn_on);
   msg::OperatorCommand engage;
   engage.kind = msg::CommandKind::engage_servo;
   const auto engaged = op.send(engage, 100);

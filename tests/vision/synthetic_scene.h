@@ -43,6 +43,21 @@ inline cv::Mat paste(const cv::Mat& background, const cv::Mat& patch, const cv::
   return frame;
 }
 
+// `background` with `patch` turned by `angle` radians (clockwise on screen) about its centre and
+// pasted with that centre at `centre` (the patch's centre, edge coordinates, lands on `centre`).
+inline cv::Mat paste_turned(const cv::Mat& background, const cv::Mat& patch, const cv::Point2d& centre, double angle) {
+  const cv::Point2f middle{0.5f * float(patch.cols - 1), 0.5f * float(patch.rows - 1)};
+  cv::Matx23d m = cv::getRotationMatrix2D(middle, -angle * 180.0 / CV_PI, 1.0);
+  m(0, 2) += centre.x - 0.5 * patch.cols;
+  m(1, 2) += centre.y - 0.5 * patch.rows;
+  cv::Mat turned, mask;
+  cv::warpAffine(patch, turned, m, background.size(), cv::INTER_LINEAR);
+  cv::warpAffine(cv::Mat(patch.size(), CV_8UC1, cv::Scalar(255)), mask, m, background.size(), cv::INTER_NEAREST);
+  cv::Mat frame = background.clone();
+  turned.copyTo(frame, mask);
+  return frame;
+}
+
 // `channels` CV_32F planes of `size`, uniform in [0, 1). Same seed, same planes.
 inline std::vector<cv::Mat> random_planes(const cv::Size& size, int channels, std::uint64_t seed) {
   cv::RNG rng(seed);

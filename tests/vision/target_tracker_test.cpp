@@ -114,17 +114,7 @@ TEST(Dat, WithTheRotationFilterTheCornersTurnWithTheTarget) {
   for (int y = 6; y < 90; y += 14) cv::rectangle(target, cv::Rect{4, y, 112, 6}, cv::Scalar(30, 40, 200), cv::FILLED);
   const double step = 1.5 * CV_PI / 180.0;
   const cv::Point2d centre{240.0, 180.0};
-  const auto frame = [&](int k) {
-    cv::Matx23d m = cv::getRotationMatrix2D({59.5f, 44.5f}, -k * step * 180.0 / CV_PI, 1.0);
-    m(0, 2) += centre.x - 60.0;
-    m(1, 2) += centre.y - 45.0;
-    cv::Mat turned, mask;
-    cv::warpAffine(target, turned, m, background.size(), cv::INTER_LINEAR);
-    cv::warpAffine(cv::Mat(target.size(), CV_8UC1, cv::Scalar(255)), mask, m, background.size(), cv::INTER_NEAREST);
-    cv::Mat out = background.clone();
-    turned.copyTo(out, mask);
-    return out;
-  };
+  const auto frame = [&](int k) { return testing::paste_turned(background, target, centre, k * step); };
   const auto truth = [&](int k) { return box_corners(OrientedBox{centre, {120.0, 90.0}, k * step}); };
   for (const bool rotation : {true, false}) {
     TargetTrackerConfig config = config_with("kcf");

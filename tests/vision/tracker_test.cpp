@@ -365,19 +365,7 @@ TEST(Kcf, TheRotationFilterFollowsATargetTurningInThePlane) {
   const cv::Mat patch = testing::textured_image({90, 54}, 47, 60);
   const double step = 1.5 * CV_PI / 180.0;
   const auto centre = [](int k) { return cv::Point2d{200.0 + 1.5 * k, 170.0 + 0.5 * k}; };
-  const auto frame = [&](int k) {
-    // The patch turned by k steps about its centre, pasted with its centre at centre(k).
-    const cv::Point2d c = centre(k);
-    cv::Matx23d m = cv::getRotationMatrix2D({44.5f, 26.5f}, -k * step * 180.0 / CV_PI, 1.0);
-    m(0, 2) += c.x - 45.0;
-    m(1, 2) += c.y - 27.0;
-    cv::Mat turned, mask;
-    cv::warpAffine(patch, turned, m, background.size(), cv::INTER_LINEAR);
-    cv::warpAffine(cv::Mat(patch.size(), CV_8UC1, cv::Scalar(255)), mask, m, background.size(), cv::INTER_NEAREST);
-    cv::Mat out = background.clone();
-    turned.copyTo(out, mask);
-    return out;
-  };
+  const auto frame = [&](int k) { return testing::paste_turned(background, patch, centre(k), k * step); };
   const auto truth = [&](int k) { return OrientedBox{centre(k), {90.0, 54.0}, k * step}; };
   for (const bool rotation : {true, false}) {
     KcfConfig config = bacf_config();

@@ -163,6 +163,19 @@ cv::Rect2d turned(const cv::Rect2d& b, const cv::Matx23d& m) {
   return {x0, y0, x1 - x0, y1 - y0};
 }
 
+// The middle of the range of the boxes' centres (edge coordinates) over frames of `size`.
+cv::Point2d middle_of_centres(const Truth& boxes, const cv::Size& size) {
+  double left = size.width, right = 0.0, top = size.height, bottom = 0.0;
+  for (const std::optional<cv::Rect2d>& b : boxes) {
+    if (!b) continue;
+    left = std::min(left, b->x + b->width / 2);
+    right = std::max(right, b->x + b->width / 2);
+    top = std::min(top, b->y + b->height / 2);
+    bottom = std::max(bottom, b->y + b->height / 2);
+  }
+  return {0.5 * (left + right), 0.5 * (top + bottom)};
+}
+
 bool inside(const cv::Rect2d& b, const cv::Size& size) {
   constexpr double kSlack = 1e-6;
   return b.x >= -kSlack && b.y >= -kSlack && b.x + b.width <= size.width + kSlack && b.y + b.height <= size.height + kSlack;
@@ -316,15 +329,7 @@ Status Degradation::fit(const Truth& played, const cv::Size& original) {
       windows_.push_back(w);
       s = w.size();
     } else if (kind == "zoom") {
-      double left = s.width, right = 0.0, top = s.height, bottom = 0.0;
-      for (const std::optional<cv::Rect2d>& b : boxes) {
-        if (!b) continue;
-        left = std::min(left, b->x + b->width / 2);
-        right = std::max(right, b->x + b->width / 2);
-        top = std::min(top, b->y + b->height / 2);
-        bottom = std::max(bottom, b->y + b->height / 2);
-      }
-      Zoom z{{0.5 * (left + right), 0.5 * (top + bottom)}, 1.0, boxes.size()};
+      Zoom z{middle_of_centres(boxes, s), 1.0, boxes.size()};
       for (int percent = 50; percent < 100; ++percent) {  // the strongest zoom that keeps every box in view
         bool all_inside = true;
         for (std::size_t k = 0; k < boxes.size() && all_inside; ++k) {
@@ -340,16 +345,8 @@ Status Degradation::fit(const Truth& played, const cv::Size& original) {
       }
       zooms_.push_back(z);
     } else if (kind == "rotate") {
-      double left = s.width, right = 0.0, top = s.height, bottom = 0.0;
-      for (const std::optional<cv::Rect2d>& b : boxes) {
-        if (!b) continue;
-        left = std::min(left, b->x + b->width / 2);
-        right = std::max(right, b->x + b->width / 2);
-        top = std::min(top, b->y + b->height / 2);
-        bottom = std::max(bottom, b->y + b->height / 2);
-      }
-      // The middle of the centres, in pixel-centre coordinates.
-      Turn t{{0.5 * (left + right) - 0.5, 0.5 * (top + bottom) - 0.5}, 10.0 * CV_PI / 180.0, boxes.size()};
+      // About the middle of the centres, in pixel-centre coordinates.
+      Turn t{middle_of_centres(boxes, s) - cv::Point2d{0.5, 0.5}, 10.0 * CV_PI / 180.0, boxes.size()};
       const cv::Rect2d view{0.0, 0.0, double(s.width), double(s.height)};
       for (int degrees = 90; degrees > 10; --degrees) {  // the largest turn that keeps every target in view
         bool in_view = true;
