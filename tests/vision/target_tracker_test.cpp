@@ -145,6 +145,36 @@ TEST(Dat, WithTheRotationFilterTheCornersTurnWithTheTarget) {
   }
 }
 
+// A target the detector finds turned by 30 degrees (after it was covered): with the rotation
+// filter the tracker starts turned as the homography's corners are, so the tracked corners go on
+// from them instead of jumping to their upright box.
+TEST(Dat, ATurnedTargetFoundByTheDetectorIsTrackedTurned) {
+  const cv::Mat background = testing::textured_image({480, 360}, 55);
+  const cv::Mat target = testing::textured_image({160, 120}, 56, 160);
+  const double turn = 30.0 * CV_PI / 180.0;
+  const cv::Point2d there{300.0, 200.0};
+  const Quad truth = box_corners(OrientedBox{there, {160.0, 120.0}, turn});
+  TargetTrackerConfig config = config_with("kcf");
+  config.trackers.kcf.rotation.enabled = true;
+  TargetTracker dat(config);
+  ASSERT_TRUE(dat.start(testing::paste(background, target, {60, 60}), {60.0, 60.0, 160.0, 120.0}).is_ok());
+  ASSERT_EQ(dat.process(testing::paste(background, target, {62, 61})).mode, TrackMode::track);
+  // A flat cover where it was, until the target is lost.
+  cv::Mat covered = background.clone();
+  cv::rectangle(covered, cv::Rect{50, 50, 180, 140}, cv::Scalar(128, 128, 128), cv::FILLED);
+  int gone = 0;
+  while (gone < 10 && dat.process(covered).has_target()) ++gone;
+  ASSERT_LT(gone, 10) << "the covered target was never lost";
+  const TrackFrame found = dat.process(testing::paste_turned(background, target, there, turn));
+  ASSERT_EQ(found.mode, TrackMode::detect) << found.note;
+  EXPECT_LT(mean_corner_distance(found.corners, truth), 3.0);
+  for (int k = 0; k < 5; ++k) {
+    const TrackFrame r = dat.process(testing::paste_turned(background, target, there, turn));
+    ASSERT_EQ(r.mode, TrackMode::track) << k << ": " << r.note;
+    EXPECT_LT(mean_corner_distance(r.corners, truth), 4.0) << k;  // started on their upright box: 70 px off
+  }
+}
+
 TEST(Dat, PeriodicRedetectionRunsAfterTheFramesResult) {
   const Scene scene;
   TargetTrackerConfig c;

@@ -398,5 +398,37 @@ TEST(Kcf, TheRotationFilterFollowsATargetTurningInThePlane) {
   }
 }
 
+TEST(Kcf, InitOnATurnedBoxStartsAtItsAngleWhenItEstimatesTheRotation) {
+  const cv::Mat background = testing::textured_image({480, 360}, 48);
+  const cv::Mat patch = testing::textured_image({90, 54}, 49, 60);
+  const double turn = 20.0 * CV_PI / 180.0;
+  const OrientedBox box{{240.0, 180.0}, {90.0, 54.0}, turn};
+  const cv::Mat frame = testing::paste_turned(background, patch, box.centre, turn);
+  KcfConfig config = bacf_config();
+  config.rotation.enabled = true;
+  std::unique_ptr<Tracker> turning = make_kcf_tracker(config);
+  EXPECT_TRUE(turning->rotates());
+  ASSERT_TRUE(turning->init(frame, box).is_ok());
+  ASSERT_TRUE(turning->oriented().has_value());
+  EXPECT_NEAR(turning->oriented()->angle, turn, 1e-9);
+  EXPECT_LT(mean_corner_distance(box_corners(*turning->oriented()), box_corners(box)), 1e-6);
+  const Result<TrackerUpdate> next = turning->update(frame);
+  ASSERT_TRUE(next.is_ok());
+  EXPECT_NEAR(turning->oriented()->angle, turn, 1.0 * CV_PI / 180.0);  // it stays where it started
+  // Bad turned boxes are errors, and leave the tracker uninitialised.
+  EXPECT_FALSE(turning->init(frame, OrientedBox{{240.0, 180.0}, {90.0, 54.0}, std::nan("")}).is_ok());
+  EXPECT_FALSE(turning->initialized());
+  EXPECT_FALSE(turning->init(frame, OrientedBox{{240.0, 180.0}, {3.0, 54.0}, turn}).is_ok());
+  EXPECT_FALSE(turning->init(frame, OrientedBox{{-200.0, 180.0}, {90.0, 54.0}, turn}).is_ok());  // out of the frame
+  // A tracker that does not estimate the rotation starts on the upright bounding box.
+  std::unique_ptr<Tracker> upright = make_kcf_tracker(bacf_config());
+  EXPECT_FALSE(upright->rotates());
+  ASSERT_TRUE(upright->init(frame, box).is_ok());
+  EXPECT_FALSE(upright->oriented().has_value());
+  const Result<TrackerUpdate> first = upright->update(frame);
+  ASSERT_TRUE(first.is_ok());
+  EXPECT_GT(iou(first.value().box, bounding_box(box_corners(box))), 0.9);
+}
+
 }  // namespace
 }  // namespace superion::vision

@@ -74,11 +74,15 @@ class Kcf final : public Tracker {
   }
 
   void do_init(const cv::Mat& frame, const cv::Rect2d& box) override {
+    do_init_turned(frame, {{box.x + 0.5 * box.width, box.y + 0.5 * box.height}, box.size(), 0.0});
+  }
+  [[nodiscard]] bool rotates() const override { return config_.rotation.enabled; }
+  void do_init_turned(const cv::Mat& frame, const OrientedBox& box) override {
     const int cell = config_.cell_size_px;
-    target_size_ = box.size();
-    centre_ = {box.x + 0.5 * box.width - 0.5, box.y + 0.5 * box.height - 0.5};  // pixel-centre coordinates
+    target_size_ = box.size;
+    centre_ = box.centre - cv::Point2d{0.5, 0.5};  // pixel-centre coordinates
     scale_ = 1.0;
-    angle_ = 0.0;
+    angle_ = box.angle;
     velocity_ = {0.0, 0.0};
     // Template: the padded window, shrunk so that sqrt(area) <= template_size_px or enlarged so
     // that sqrt(area) >= min_template_size_px (between the two it is worked on at its own
@@ -113,8 +117,8 @@ class Kcf final : public Tracker {
     histogram_.clear();
     log_factors_.clear();
     if (config_.color_histogram.enabled) histogram_.learn(patch_, target_in_patch(x), 1.0);
-    if (config_.scale.enabled) scale_filter_.init(frame, centre_, target_size_);
-    if (config_.rotation.enabled) rotation_filter_.init(frame, centre_, target_size_);
+    if (config_.scale.enabled) scale_filter_.init(frame, centre_, target_size_, angle_);
+    if (config_.rotation.enabled) rotation_filter_.init(frame, centre_, target_size_, angle_);
   }
 
   TrackerUpdate do_update(const cv::Mat& frame) override {

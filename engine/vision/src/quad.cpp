@@ -22,6 +22,14 @@ Quad box_corners(const OrientedBox& box) {
   return out;
 }
 
+OrientedBox oriented_box(const Quad& q) {
+  const cv::Point2d across = (q[1] - q[0]) + (q[2] - q[3]);  // top and bottom, left to right
+  const cv::Point2d centre = 0.25 * (q[0] + q[1] + q[2] + q[3]);
+  return {centre,
+          {0.5 * (cv::norm(q[1] - q[0]) + cv::norm(q[2] - q[3])), 0.5 * (cv::norm(q[3] - q[0]) + cv::norm(q[2] - q[1]))},
+          std::atan2(across.y, across.x)};
+}
+
 Quad project(const cv::Matx33d& H, const Quad& quad) {
   Quad out;
   for (std::size_t i = 0; i < quad.size(); ++i) {

@@ -485,13 +485,17 @@ int TargetTracker::phog_levels_for(const cv::Rect2d& box) const {
 bool TargetTracker::adopt_detection(const cv::Mat& frame, const DetectionResult& detection, TrackFrame& result) {
   result.inliers = detection.inliers;
   result.matches = detection.matches;
-  if (!restart_at(frame, detection.box, result)) return false;
-  result.corners = detection.corners;  // the homography's, whose upright box the tracker took
+  // A tracker that estimates the rotation starts turned as the homography's corners are, so that
+  // its corners go on from theirs; any other takes their upright box.
+  if (!restart_at(frame, detection.box, result, oriented_box(detection.corners))) return false;
+  result.corners = detection.corners;
   return true;
 }
 
-bool TargetTracker::restart_at(const cv::Mat& frame, const cv::Rect2d& box, TrackFrame& result) {
-  if (Status s = tracker_->init(frame, box); !s) {
+bool TargetTracker::restart_at(const cv::Mat& frame, const cv::Rect2d& box, TrackFrame& result,
+                               const std::optional<OrientedBox>& turned) {
+  const bool start_turned = turned && tracker_->rotates();
+  if (Status s = start_turned ? tracker_->init(frame, *turned) : tracker_->init(frame, box); !s) {
     state_ = State::searching;
     result.mode = TrackMode::lost;
     append_note(result, "tracker init: " + s.message());

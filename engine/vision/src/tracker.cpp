@@ -37,14 +37,35 @@ Status Tracker::init(const cv::Mat& frame, const cv::Rect2d& box) {
   if (clipped.width < kMinTrackedSidePx || clipped.height < kMinTrackedSidePx) {
     return Status::error(std::string{name()} + ": box inside the frame is smaller than 4x4 pixels");
   }
+  return start(image.value(), [&] { do_init(image.value(), clipped); });
+}
+
+Status Tracker::init(const cv::Mat& frame, const OrientedBox& box) {
+  const Quad corners = box_corners(box);
+  if (!rotates() || box.angle == 0.0) return init(frame, bounding_box(corners));
+  reset();
+  const Result<cv::Mat> image = prepare(frame);
+  if (!image) return Status::error(std::string{name()} + ": " + image.error());
+  if (!std::isfinite(box.angle) || !finite(cv::Rect2d{box.centre, box.size})) {
+    return Status::error(std::string{name()} + ": turned box has non-finite values");
+  }
+  const cv::Rect2d inside = clip_to_image(bounding_box(corners), image.value().size());
+  if (box.size.width < kMinTrackedSidePx || box.size.height < kMinTrackedSidePx || inside.width < kMinTrackedSidePx ||
+      inside.height < kMinTrackedSidePx) {
+    return Status::error(std::string{name()} + ": turned box (or its part inside the frame) is smaller than 4x4 pixels");
+  }
+  return start(image.value(), [&] { do_init_turned(image.value(), box); });
+}
+
+Status Tracker::start(const cv::Mat& image, const std::function<void()>& work) {
   try {
-    do_init(image.value(), clipped);
+    work();
   } catch (const cv::Exception& e) {
     do_reset();
     return Status::error(std::string{name()} + ": init failed: " + e.what());
   }
   initialized_ = true;
-  frame_size_ = image.value().size();
+  frame_size_ = image.size();
   return Status::ok();
 }
 

@@ -24,6 +24,11 @@ struct OrientedBox {
 // Its corners, TL, TR, BR, BL of the box before turning (clockwise on screen, as box_corners).
 Quad box_corners(const OrientedBox& box);
 
+// The turned box that stands for a quad (a detection's projected ROI): centred at the corners'
+// mean, turned as the mean of its top and bottom edges, as wide as their mean length and as high
+// as the mean of the left and right edges.
+OrientedBox oriented_box(const Quad& quad);
+
 // Maps each corner through the homography H (x' = H x in homogeneous coordinates).
 Quad project(const cv::Matx33d& H, const Quad& quad);
 

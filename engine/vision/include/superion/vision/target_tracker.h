@@ -212,9 +212,11 @@ class TargetTracker {
   // they do not, or when it gives none (NaN never fires).
   [[nodiscard]] std::optional<std::string> tracker_doubt(const TrackerUpdate& update) const;
   bool adopt_detection(const cv::Mat& frame, const DetectionResult& detection, TrackFrame& result);
-  // Restarts the tracker at `box` (a detection's, or the colour search's): mode detect, or lost
-  // when the tracker refuses it (note). True when restarted.
-  bool restart_at(const cv::Mat& frame, const cv::Rect2d& box, TrackFrame& result);
+  // Restarts the tracker at `box` (a detection's, or the colour search's), or at `turned` (a
+  // detection's corners) when given (Tracker::init): mode detect, or lost when the tracker refuses
+  // it (note). True when restarted.
+  bool restart_at(const cv::Mat& frame, const cv::Rect2d& box, TrackFrame& result,
+                  const std::optional<OrientedBox>& turned = std::nullopt);
   // The colour search of a lost textureless target (colour_search): moves the tracker (or restarts
   // it) to a candidate that passes, else says why not in the note. `tracker_box`: where the
   // tracker is on this frame, if anywhere.

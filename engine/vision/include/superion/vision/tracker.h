@@ -5,6 +5,7 @@
 // underlying library into error values, so an implementation only writes the algorithm.
 #include <opencv2/core.hpp>
 
+#include <functional>
 #include <limits>
 #include <optional>
 #include <string_view>
@@ -40,6 +41,14 @@ class Tracker {
   // Starts tracking `box` (clipped to the frame; at least kMinTrackedSidePx a side). An error for an
   // unusable frame or box; the tracker is then uninitialised.
   Status init(const cv::Mat& frame, const cv::Rect2d& box);
+  // Starts tracking a target turned in the image plane (a detection's corners: oriented_box()),
+  // when the tracker estimates the rotation (rotates()): its angle starts at the box's. Any other
+  // tracker, or an unturned box, starts on the box's upright bounding box. An error for an
+  // unusable frame or box (not finite, a side below kMinTrackedSidePx, or less than that inside
+  // the frame).
+  Status init(const cv::Mat& frame, const OrientedBox& box);
+  // Whether the tracker estimates the target's in-plane rotation (our KCF with its rotation filter).
+  [[nodiscard]] virtual bool rotates() const { return false; }
 
   // The target in the next frame, and the model learnt from it: estimate(frame) then learn().
   // An error when not initialised, for an unusable frame, or when the frame size differs from
@@ -93,6 +102,8 @@ class Tracker {
   [[nodiscard]] virtual Input input() const = 0;
   // May throw cv::Exception; the base class turns it into an error.
   virtual void do_init(const cv::Mat& frame, const cv::Rect2d& box) = 0;
+  // init()'s work for a turned box (called only when rotates()).
+  virtual void do_init_turned(const cv::Mat& /*frame*/, const OrientedBox& /*box*/) {}
   // The estimate for the frame. A tracker that splits its learning off keeps what do_learn needs
   // (the prepared frame, a reference) and returns true from splits_learning().
   virtual TrackerUpdate do_update(const cv::Mat& frame) = 0;
@@ -110,6 +121,8 @@ class Tracker {
 
  private:
   Result<cv::Mat> prepare(const cv::Mat& frame) const;
+  // The end of both inits: `work` on the prepared frame, an init failure turned into an error.
+  Status start(const cv::Mat& image, const std::function<void()>& work);
   bool initialized_ = false;
   bool learning_pending_ = false;
   cv::Size frame_size_;
