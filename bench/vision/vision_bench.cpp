@@ -97,9 +97,13 @@ const TrackingStream& tracking_stream() {
   return s;
 }
 
-void BM_TrackerStep(benchmark::State& state, const std::string& name) {
+// rotation: our KCF's rotation filter on (kcf, bacf).
+void BM_TrackerStep(benchmark::State& state, const std::string& name, bool rotation) {
   const TrackingStream& s = tracking_stream();
-  std::unique_ptr<Tracker> tracker = make_tracker(name).value();
+  TrackerOptions options;
+  options.kcf.rotation.enabled = rotation;
+  options.bacf.rotation.enabled = rotation;
+  std::unique_ptr<Tracker> tracker = make_tracker(name, options).value();
   if (!tracker->init(s.frames[0], TrackingStream::first_box())) {
     state.SkipWithError("init");
     return;
@@ -132,8 +136,12 @@ void BM_DatStep(benchmark::State& state, const std::string& tracker) {
 
 void register_tracking_benchmarks() {
   for (const std::string& name : tracker_names()) {
-    benchmark::RegisterBenchmark(("BM_TrackerStep640x360/" + name).c_str(), BM_TrackerStep, name)
+    benchmark::RegisterBenchmark(("BM_TrackerStep640x360/" + name).c_str(), BM_TrackerStep, name, false)
         ->Unit(benchmark::kMillisecond);
+    if (name == "kcf" || name == "bacf") {
+      benchmark::RegisterBenchmark(("BM_TrackerStep640x360/" + name + "+rot").c_str(), BM_TrackerStep, name, true)
+          ->Unit(benchmark::kMillisecond);
+    }
     benchmark::RegisterBenchmark(("BM_DatStep640x360/" + name).c_str(), BM_DatStep, name)
         ->Unit(benchmark::kMillisecond);
   }
