@@ -430,5 +430,25 @@ TEST(Kcf, InitOnATurnedBoxStartsAtItsAngleWhenItEstimatesTheRotation) {
   EXPECT_GT(iou(first.value().box, bounding_box(box_corners(box))), 0.9);
 }
 
+// A frame without features (a uniform one: the camera covered, a flash) gives the rotation
+// filter (fHOG only) a flat response: the box keeps its turn instead of jumping to the end of the
+// turns sampled. (The scale filter's samples also have the cells' colour, never all flat.)
+TEST(Kcf, AFeaturelessFrameLeavesTheTurnAsItIs) {
+  const cv::Mat background = testing::textured_image({480, 360}, 50);
+  const cv::Mat patch = testing::textured_image({90, 54}, 51, 60);
+  KcfConfig config = bacf_config();
+  config.rotation.enabled = true;
+  std::unique_ptr<Tracker> kcf = make_kcf_tracker(config);
+  const cv::Rect2d box{195.0, 153.0, 90.0, 54.0};
+  ASSERT_TRUE(kcf->init(testing::paste(background, patch, {195, 153}), box).is_ok());
+  const cv::Mat flat(background.size(), background.type(), cv::Scalar::all(128));
+  for (int k = 0; k < 3; ++k) {
+    const Result<TrackerUpdate> u = kcf->update(flat);
+    ASSERT_TRUE(u.is_ok()) << u.error();
+    ASSERT_TRUE(kcf->oriented().has_value());
+    EXPECT_NEAR(kcf->oriented()->angle, 0.0, 1e-12) << k;
+  }
+}
+
 }  // namespace
 }  // namespace superion::vision

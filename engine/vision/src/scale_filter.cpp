@@ -246,8 +246,11 @@ double ScaleFilter::estimate(const cv::Mat& frame, const cv::Point2d& centre, do
     return value;
   };
   const int count = interpolated_factors_.cols;
-  int best = 0;
-  double best_value = -std::numeric_limits<double>::infinity();
+  // The current value (the middle) unless another is strictly better: a flat response (a window
+  // without features) or a NaN one leaves the scale and the angle as they are.
+  int best = count / 2;
+  double best_value = response_at(best);
+  if (!std::isfinite(best_value)) return current;
   for (int m = 0; m < count; ++m) {
     const double value = response_at(m);
     if (value > best_value) {
