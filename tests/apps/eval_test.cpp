@@ -274,6 +274,22 @@ cv::Rect bright_box(const cv::Mat& bgr) {
   return cv::boundingRect(mask);
 }
 
+// The pixels follow the truth: a bright square at `box` of a black frame lands, in the copy's
+// played frame `index`, where box() says (`expected`), and the first frame is left as it is.
+void expect_pixels_follow_the_truth(const Degradation& d, const cv::Size& size, const cv::Rect2d& box, std::size_t index,
+                                    const cv::Rect2d& expected) {
+  cv::Mat frame(size, CV_8UC3, cv::Scalar::all(0));
+  frame(cv::Rect(box)).setTo(cv::Scalar::all(255));
+  EXPECT_EQ(cv::norm(d.apply(frame, 0), frame, cv::NORM_INF), 0.0);
+  const cv::Mat out = d.apply(frame, index);
+  ASSERT_EQ(out.size(), size);
+  const cv::Rect bright = bright_box(out);
+  EXPECT_NEAR(bright.x, expected.x, 1.0);
+  EXPECT_NEAR(bright.y, expected.y, 1.0);
+  EXPECT_NEAR(bright.width, expected.width, 1.5);
+  EXPECT_NEAR(bright.height, expected.height, 1.5);
+}
+
 TEST(EvalDegrade, ZoomEnlargesTheTargetSteadilyAndKeepsItInView) {
   const cv::Size size{200, 100};
   // Centres from x 60 to 140 (middle 100), y 50: the zoom is about (100, 50).
@@ -302,17 +318,7 @@ TEST(EvalDegrade, ZoomEnlargesTheTargetSteadilyAndKeepsItInView) {
   }
   // At the strongest zoom the last box touches the view's edge: a stronger one would lose it.
   EXPECT_NEAR(last.x + last.width, 200.0, 0.02 * 200.0 / 0.5);
-  // The pixels follow the truth: a bright square at the last box is found where box() says.
-  cv::Mat frame(size, CV_8UC3, cv::Scalar::all(0));
-  frame(cv::Rect(*truth[10])).setTo(cv::Scalar::all(255));
-  EXPECT_EQ(cv::norm(zoom.apply(frame, 0), frame, cv::NORM_INF), 0.0);
-  const cv::Mat out = zoom.apply(frame, 10);
-  ASSERT_EQ(out.size(), size);
-  const cv::Rect bright = bright_box(out);
-  EXPECT_NEAR(bright.x, last.x, 1.0);
-  EXPECT_NEAR(bright.y, last.y, 1.0);
-  EXPECT_NEAR(bright.width, last.width, 1.5);
-  EXPECT_NEAR(bright.height, last.height, 1.5);
+  expect_pixels_follow_the_truth(zoom, size, *truth[10], 10, last);
   // A target that crosses the whole frame leaves no room to zoom: s_end = 1, the frames unchanged.
   const Truth across = {cv::Rect2d{0, 40, 20, 20}, cv::Rect2d{180, 40, 20, 20}};
   ASSERT_TRUE(zoom.fit(across, size).is_ok());
@@ -339,16 +345,7 @@ TEST(EvalDegrade, RotateTurnsTheViewSteadilyAndMarksTheTurnedTargetsBoundingBox)
   // Half way, 45 degrees: the square's bounding box is sqrt(2) times its side.
   const cv::Rect2d middle = *rotate.box(truth[5], size, 5);
   EXPECT_NEAR(middle.width, 20.0 * std::sqrt(2.0), 1e-6);
-  // The pixels follow the truth: a bright square at the last box is found where box() says.
-  cv::Mat frame(size, CV_8UC3, cv::Scalar::all(0));
-  frame(cv::Rect(*truth[10])).setTo(cv::Scalar::all(255));
-  EXPECT_EQ(cv::norm(rotate.apply(frame, 0), frame, cv::NORM_INF), 0.0);
-  const cv::Mat out = rotate.apply(frame, 10);
-  ASSERT_EQ(out.size(), size);
-  const cv::Rect bright = bright_box(out);
-  EXPECT_NEAR(bright.x, last.x, 1.0);
-  EXPECT_NEAR(bright.y, last.y, 1.0);
-  EXPECT_NEAR(bright.width, last.width, 1.5);
+  expect_pixels_follow_the_truth(rotate, size, *truth[10], 10, last);
   // Clockwise on screen: the part of the frame right of the middle goes below it.
   cv::Mat marked(size, CV_8UC3, cv::Scalar::all(0));
   marked(cv::Rect(170, 95, 10, 10)).setTo(cv::Scalar::all(255));
