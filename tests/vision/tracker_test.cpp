@@ -415,6 +415,14 @@ TEST(Kcf, InitOnATurnedBoxStartsAtItsAngleWhenItEstimatesTheRotation) {
   const Result<TrackerUpdate> next = turning->update(frame);
   ASSERT_TRUE(next.is_ok());
   EXPECT_NEAR(turning->oriented()->angle, turn, 1.0 * CV_PI / 180.0);  // it stays where it started
+  // Moved elsewhere (the colour search's upright box of the same size), it keeps its turn and size.
+  const cv::Rect2d upright_box = bounding_box(box_corners(box));
+  const double angle_before = turning->oriented()->angle;
+  const std::optional<cv::Rect2d> moved = turning->relocate(upright_box + cv::Point2d{-40.0, 10.0});
+  ASSERT_TRUE(moved.has_value());
+  EXPECT_NEAR(moved->width, upright_box.width, 0.5);
+  EXPECT_EQ(turning->oriented()->angle, angle_before);
+  EXPECT_NEAR(turning->oriented()->size.width, 90.0, 1.5);  // not the upright box's 103 px
   // Bad turned boxes are errors, and leave the tracker uninitialised.
   EXPECT_FALSE(turning->init(frame, OrientedBox{{240.0, 180.0}, {90.0, 54.0}, std::nan("")}).is_ok());
   EXPECT_FALSE(turning->initialized());

@@ -214,9 +214,12 @@ class Kcf final : public Tracker {
       angle_ = held_angle_;
       log_factors_ = held_log_factors_;
     }
-    // The tracker's centre is pixel-centre (box()); the size at the same aspect.
+    // The tracker's centre is pixel-centre (box()); the size at the same aspect, such that the
+    // upright box of the target, turned as it is, has the area of `to`.
     centre_ = {to.x + 0.5 * to.width - 0.5, to.y + 0.5 * to.height - 0.5};
-    const double factor = std::sqrt(to.area() / target_size_.area());
+    const double c = std::abs(std::cos(angle_)), s = std::abs(std::sin(angle_));
+    const double w = target_size_.width, h = target_size_.height;
+    const double factor = std::sqrt(to.area() / ((c * w + s * h) * (s * w + c * h)));
     scale_ = config_.scale.enabled ? scale_filter_.clamp(factor) : scale_;
     velocity_ = {};
     return box();
