@@ -59,8 +59,8 @@ class Kcf final : public Tracker {
       : config_(config),
         background_aware_(config_.background_aware),
         scale_filter_(config_.scale, config_.use_color),
-        // The turns are judged on fHOG alone: colour says nothing of the orientation, and its
-        // channels would cost about 40 % more (docs/vision.md, "The rotation filter").
+        // The turns are judged on fHOG alone: colour says nothing of the orientation, and with its
+        // channels the filter took about 1.7 times as long (docs/vision.md, "The rotation filter").
         rotation_filter_(as_filter(config_.rotation), /*use_color=*/false, detail::ScaleFilter::Axis::rotation,
                          config_.rotation.max_angle_deg * CV_PI / 180.0, config_.rotation.anchor_weight),
         histogram_(config_.color_histogram.bins) {
