@@ -9,6 +9,8 @@
 #include <cstring>
 #include <vector>
 
+#include "superion/vision/quad.h"
+
 namespace superion::vision::detail {
 
 namespace {
@@ -145,8 +147,7 @@ ImageWindow sample_window(const cv::Mat& frame, const cv::Point2d& centre, const
   // turned one (a pixel more each way for the bilinear taps), sampled at the finer of the two.
   const double sx = out_size.width / size.width, sy = out_size.height / size.height;
   const double rho = std::max(sx, sy);
-  const cv::Size2d upright{std::abs(c) * size.width + std::abs(s) * size.height + 2.0 / rho,
-                           std::abs(s) * size.width + std::abs(c) * size.height + 2.0 / rho};
+  const cv::Size2d upright = bounding_size(size, angle) + cv::Size2d{2.0 / rho, 2.0 / rho};
   const ImageWindow big = sample_window(frame, centre, upright,
                                         {std::max(1, int(std::ceil(upright.width * rho))),
                                          std::max(1, int(std::ceil(upright.height * rho)))});

@@ -217,9 +217,7 @@ class Kcf final : public Tracker {
     // The tracker's centre is pixel-centre (box()); the size at the same aspect, such that the
     // upright box of the target, turned as it is, has the area of `to`.
     centre_ = {to.x + 0.5 * to.width - 0.5, to.y + 0.5 * to.height - 0.5};
-    const double c = std::abs(std::cos(angle_)), s = std::abs(std::sin(angle_));
-    const double w = target_size_.width, h = target_size_.height;
-    const double factor = std::sqrt(to.area() / ((c * w + s * h) * (s * w + c * h)));
+    const double factor = std::sqrt(to.area() / bounding_size(target_size_, angle_).area());
     scale_ = config_.scale.enabled ? scale_filter_.clamp(factor) : scale_;
     velocity_ = {};
     return box();
@@ -227,9 +225,7 @@ class Kcf final : public Tracker {
   // The box of the current centre and scale (frame px, pixel-centre centre); turned, its upright
   // bounding box.
   [[nodiscard]] cv::Rect2d box() const {
-    const double c = std::abs(std::cos(angle_)), s = std::abs(std::sin(angle_));
-    const double w = target_size_.width * scale_, h = target_size_.height * scale_;
-    const cv::Size2d size{c * w + s * h, s * w + c * h};
+    const cv::Size2d size = bounding_size({target_size_.width * scale_, target_size_.height * scale_}, angle_);
     return {centre_.x + 0.5 - 0.5 * size.width, centre_.y + 0.5 - 0.5 * size.height, size.width, size.height};
   }
   [[nodiscard]] std::optional<OrientedBox> do_oriented() const override {

@@ -22,6 +22,11 @@ Quad box_corners(const OrientedBox& box) {
   return out;
 }
 
+cv::Size2d bounding_size(const cv::Size2d& size, double angle) {
+  const double c = std::abs(std::cos(angle)), s = std::abs(std::sin(angle));
+  return {c * size.width + s * size.height, s * size.width + c * size.height};
+}
+
 OrientedBox oriented_box(const Quad& q) {
   const cv::Point2d across = (q[1] - q[0]) + (q[2] - q[3]);  // top and bottom, left to right
   const cv::Point2d centre = 0.25 * (q[0] + q[1] + q[2] + q[3]);

@@ -136,9 +136,8 @@ void ScaleFilter::prepare_window(const cv::Mat& frame, const cv::Point2d& centre
   // turn, a pixel more each way for the bilinear taps. Both in the axes of the target at `angle`.
   cv::Size2d grown{factors_.at<double>(S - 1), factors_.at<double>(S - 1)};
   if (axis_ == Axis::rotation) {
-    const double c = std::cos(largest_turn_), s = std::abs(std::sin(largest_turn_));
-    const double w = model_size_.width, h = model_size_.height;
-    grown = {(c * w + s * h + 2.0) / w, (s * w + c * h + 2.0) / h};
+    const cv::Size2d turned = bounding_size(model_size_, largest_turn_);
+    grown = {(turned.width + 2.0) / model_size_.width, (turned.height + 2.0) / model_size_.height};
   }
   const cv::Size big_size{int(std::ceil(model_size_.width * grown.width)),
                           int(std::ceil(model_size_.height * grown.height))};

@@ -56,6 +56,8 @@ void set_tracked_box(TrackFrame& result, const cv::Rect2d& box, const Tracker& t
 
 // The target in `frame` seen upright: the turned box's pixels resampled into its own axes
 // (bilinear, the border replicated), so that its PHOG compares with the upright model's.
+// (cv::warpAffine, not the trackers' turned sample_window: DAT's frames may be 16-bit, float or
+// 4-channel, which that one does not take.)
 cv::Mat upright_patch(const cv::Mat& frame, const OrientedBox& turned) {
   const cv::Size size{std::max(1, int(std::lround(turned.size.width))), std::max(1, int(std::lround(turned.size.height)))};
   const double c = std::cos(turned.angle), s = std::sin(turned.angle);

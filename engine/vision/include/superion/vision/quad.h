@@ -24,6 +24,9 @@ struct OrientedBox {
 // Its corners, TL, TR, BR, BL of the box before turning (clockwise on screen, as box_corners).
 Quad box_corners(const OrientedBox& box);
 
+// The size of the upright bounding box of a box of `size` turned by `angle` radians.
+cv::Size2d bounding_size(const cv::Size2d& size, double angle);
+
 // The turned box that stands for a quad (a detection's projected ROI): centred at the corners'
 // mean, turned as the mean of its top and bottom edges, as wide as their mean length and as high
 // as the mean of the left and right edges.
