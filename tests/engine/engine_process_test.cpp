@@ -283,8 +283,7 @@ TEST(EngineSystem, WithTheRotationFilterTheServoHoldsTheHeadingAgainstAYawDistur
   // cancels the disturbance.
   const std::optional<Turns> held = turn_after_servoing(84, true);
   ASSERT_TRUE(held) << "the target left the view";
-  // (-0.5 to -0.8 degrees on a quiet machine, -1.8 in a loaded CI run, where the tracked corners
-  // lagged the truth by 1.6 degrees.)
+  // (-0.5 to -1.9 degrees in five runs, the tracked corners 0.4 to 1.7 degrees behind.)
   EXPECT_LT(std::abs(held->truth_deg), 5.0);
   ASSERT_TRUE(held->tracked_deg) << "no tracked frame at the end";
   EXPECT_NEAR(*held->tracked_deg, held->truth_deg, 3.0);  // the corners turn as the target does
