@@ -72,6 +72,15 @@ TEST(EngineConfig, TheRotationFilterIsOnlyForOurKcf) {
   EXPECT_TRUE(on.auv_config.dat.trackers.bacf.rotation.enabled);
   EXPECT_THAT(error_of("auv: {dat: {tracker: struck, rotation: true}}\n"), HasSubstr("auv.dat.rotation"));
   EXPECT_THAT(error_of("auv: {dat: {rotation: often}}\n"), HasSubstr("auv.dat.rotation"));
+  // Small turns are taken whole unless asked (the servo's heading), and the key needs the filter.
+  EXPECT_EQ(on.auv_config.dat.trackers.bacf.rotation.small_turn_deg, 0.0);
+  const EngineConfig part =
+      parse_engine_config("auv: {dat: {tracker: bacf, rotation: true, small_turn_deg: 15}}\n", "t", SUPERION_SOURCE_DIR);
+  EXPECT_EQ(part.auv_config.dat.trackers.kcf.rotation.small_turn_deg, 15.0);
+  EXPECT_EQ(part.auv_config.dat.trackers.bacf.rotation.small_turn_deg, 15.0);
+  EXPECT_THAT(error_of("auv: {dat: {small_turn_deg: 15}}\n"), HasSubstr("auv.dat.small_turn_deg"));
+  EXPECT_THAT(error_of("auv: {dat: {rotation: true, small_turn_deg: 120}}\n"), HasSubstr("small_turn_deg"));
+  EXPECT_THAT(error_of("auv: {dat: {rotation: true, small_turn_deg: wide}}\n"), HasSubstr("auv.dat.small_turn_deg"));
 }
 
 TEST(EngineConfig, LockMemoryIsOffByDefaultAndABoolean) {

@@ -192,6 +192,12 @@ TEST(TrackerFactory, ValidateNamesTheKey) {
   o.kcf.min_template_size_px = 200.0;  // above template_size_px (128)
   EXPECT_NE(message(o).find("trackers.kcf.min_template_size_px"), std::string::npos) << message(o);
   o = TrackerOptions{};
+  o.bacf.rotation.small_turn_deg = -1.0;
+  EXPECT_NE(message(o).find("trackers.bacf.rotation.small_turn_deg"), std::string::npos) << message(o);
+  o = TrackerOptions{};
+  o.kcf.rotation.small_turn_deg = std::nan("");
+  EXPECT_NE(message(o).find("trackers.kcf.rotation.small_turn_deg"), std::string::npos) << message(o);
+  o = TrackerOptions{};
   o.struck.budget = 1;
   EXPECT_NE(message(o).find("trackers.struck.budget"), std::string::npos) << message(o);
   o = TrackerOptions{};
@@ -359,7 +365,8 @@ TEST(Kcf, RelocateMovesTheSearchAndKeepsTheModel) {
 
 // A textured target turning in the image plane by 1.5 degrees a frame (a down-looking camera on a
 // yawing vehicle) while it drifts: with the rotation filter the tracker reports the turn, and its
-// corners follow the target's; without it the box stays upright.
+// corners follow the target's; without it the box stays upright. Small turns taken in part
+// (small_turn_deg 15) hold the corners back at first, but the turn comes through.
 TEST(Kcf, TheRotationFilterFollowsATargetTurningInThePlane) {
   const cv::Mat background = testing::textured_image({480, 360}, 46);
   const cv::Mat patch = testing::textured_image({90, 54}, 47, 60);
@@ -367,9 +374,12 @@ TEST(Kcf, TheRotationFilterFollowsATargetTurningInThePlane) {
   const auto centre = [](int k) { return cv::Point2d{200.0 + 1.5 * k, 170.0 + 0.5 * k}; };
   const auto frame = [&](int k) { return testing::paste_turned(background, patch, centre(k), k * step); };
   const auto truth = [&](int k) { return OrientedBox{centre(k), {90.0, 54.0}, k * step}; };
-  for (const bool rotation : {true, false}) {
+  for (const double small_turn_deg : {0.0, 15.0, -1.0}) {  // -1: no rotation filter
+    SCOPED_TRACE(small_turn_deg);
+    const bool rotation = small_turn_deg >= 0.0;
     KcfConfig config = bacf_config();
     config.rotation.enabled = rotation;
+    config.rotation.small_turn_deg = std::max(0.0, small_turn_deg);
     std::unique_ptr<Tracker> kcf = make_kcf_tracker(config);
     ASSERT_TRUE(kcf->init(frame(0), {155.0, 143.0, 90.0, 54.0}).is_ok());
     double worst_corner = 0.0, last_corner = 0.0;
@@ -391,7 +401,8 @@ TEST(Kcf, TheRotationFilterFollowsATargetTurningInThePlane) {
     }
     if (rotation) {
       EXPECT_NEAR(kcf->oriented()->angle, kFrames * step, 3.0 * CV_PI / 180.0);
-      EXPECT_LT(worst_corner, 6.0);
+      EXPECT_LT(last_corner, 3.0);  // 0.8 px in both
+      EXPECT_LT(worst_corner, small_turn_deg > 0.0 ? 10.0 : 6.0);  // measured 6.1 and 0.8 px
     } else {
       EXPECT_GT(last_corner, 15.0);  // an upright box's corners are far from a target turned 60 degrees
     }
@@ -436,6 +447,38 @@ TEST(Kcf, InitOnATurnedBoxStartsAtItsAngleWhenItEstimatesTheRotation) {
   const Result<TrackerUpdate> first = upright->update(frame);
   ASSERT_TRUE(first.is_ok());
   EXPECT_GT(iou(first.value().box, bounding_box(box_corners(box))), 0.9);
+}
+
+// With small_turn_deg, the turn the tracker takes (its samples, its corners, its upright box) is
+// a (1 - exp(-(a / small_turn)^2)) of the rotation filter's estimate a: almost nothing of 3 degrees,
+// all of 40. The estimate itself stays where it is, so the turn taken does not shrink frame by frame.
+TEST(Kcf, SmallTurnsAreTakenOnlyInPart) {
+  const cv::Mat background = testing::textured_image({480, 360}, 52);
+  const cv::Mat patch = testing::textured_image({90, 54}, 53, 60);
+  const double deg = CV_PI / 180.0;
+  for (const double turn_deg : {3.0, 40.0}) {
+    SCOPED_TRACE(turn_deg);
+    const OrientedBox box{{240.0, 180.0}, {90.0, 54.0}, turn_deg * deg};
+    const cv::Mat frame = testing::paste_turned(background, patch, box.centre, box.angle);
+    KcfConfig config = bacf_config();
+    config.rotation.enabled = true;
+    config.rotation.small_turn_deg = 15.0;
+    std::unique_ptr<Tracker> kcf = make_kcf_tracker(config);
+    ASSERT_TRUE(kcf->init(frame, box).is_ok());
+    const double r = turn_deg / 15.0;
+    const double taken = turn_deg * (1.0 - std::exp(-r * r)) * deg;  // 0.118 and 39.97 degrees
+    ASSERT_TRUE(kcf->oriented().has_value());
+    EXPECT_NEAR(kcf->oriented()->angle, taken, 1e-9);
+    for (int k = 0; k < 3; ++k) {
+      const Result<TrackerUpdate> u = kcf->update(frame);
+      ASSERT_TRUE(u.is_ok()) << u.error();
+      EXPECT_NEAR(kcf->oriented()->angle, taken, 0.5 * deg) << k;
+      // The upright box is the taken turn's: 3 degrees widen the 90 x 54 box by less than a pixel.
+      const cv::Size2d bound = bounding_size(kcf->oriented()->size, kcf->oriented()->angle);
+      EXPECT_NEAR(u.value().box.width, bound.width, 1e-6);
+      if (turn_deg < 10.0) EXPECT_LT(u.value().box.width, 91.5);
+    }
+  }
 }
 
 // A frame without features (a uniform one: the camera covered, a flash) gives the rotation

@@ -218,24 +218,29 @@ class Dat final : public Method {
 // "dat" is DAT with its default tracker (bacf: our KCF with the background-aware filter),
 // "dat-<tracker>" DAT with that tracker (dat-kcf, dat-bacf, dat-struck, dat-opencv-kcf,
 // dat-opencv-csrt), and a plain tracker name is that tracker alone. A "+rot" suffix on a name whose
-// tracker is our KCF (dat, dat-kcf, dat-bacf, kcf, bacf) turns its rotation filter on.
+// tracker is our KCF (dat, dat-kcf, dat-bacf, kcf, bacf) turns its rotation filter on, small turns
+// taken in part (kRotationSmallTurnDeg: scored against upright boxes, the few degrees the estimate
+// wanders on a deforming target cost more than they give; docs/vision.md, "The rotation filter").
 // verbose: DAT prints its start-up note (the robustness runs repeat the plain run's start quietly).
 constexpr std::string_view kRotationSuffix = "+rot";
+constexpr double kRotationSmallTurnDeg = 15.0;
 
 std::unique_ptr<Method> make_method(std::string name, bool verbose = true) {
   const bool rotation = name.size() > kRotationSuffix.size() &&
                         name.compare(name.size() - kRotationSuffix.size(), kRotationSuffix.size(), kRotationSuffix) == 0;
   if (rotation) name.resize(name.size() - kRotationSuffix.size());
   vision::TrackerOptions options;
-  options.kcf.rotation.enabled = rotation;
-  options.bacf.rotation.enabled = rotation;
+  for (vision::KcfConfig* c : {&options.kcf, &options.bacf}) {
+    c->rotation.enabled = rotation;
+    c->rotation.small_turn_deg = kRotationSmallTurnDeg;
+  }
   if (name == "dat" || name.rfind("dat-", 0) == 0) {
     vision::TargetTrackerConfig config;
     if (name != "dat") config.tracker = name.substr(4);
     if (!vision::is_tracker_name(config.tracker)) return nullptr;
     if (rotation && config.tracker != "kcf" && config.tracker != "bacf") return nullptr;
-    config.trackers.kcf.rotation.enabled = rotation;
-    config.trackers.bacf.rotation.enabled = rotation;
+    config.trackers.kcf.rotation = options.kcf.rotation;
+    config.trackers.bacf.rotation = options.bacf.rotation;
     return std::make_unique<Dat>(config, verbose);
   }
   if (rotation && name != "kcf" && name != "bacf") return nullptr;

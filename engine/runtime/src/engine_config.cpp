@@ -166,7 +166,7 @@ vision::TargetTrackerConfig parse_dat(const YAML::Node& n, const std::string& so
   vision::TargetTrackerConfig c;
   if (!n) return c;
   const std::string p = "auv.dat";
-  check_keys(n, source, p, {"tracker", "rotation", "phog_loss_threshold", "phog_min_cell_px", "lose_at_border", "border_margin_px",
+  check_keys(n, source, p, {"tracker", "rotation", "small_turn_deg", "phog_loss_threshold", "phog_min_cell_px", "lose_at_border", "border_margin_px",
                             "phog_rescale_factor", "hold_frames", "colour_search", "colour_min_ratio", "redetect_interval_frames", "reacquire_by_tracker", "working_scale", "max_features",
                             "ratio", "ransac_threshold_px", "min_inliers"});
   c.tracker = get<std::string>(n, "tracker", c.tracker, source, p);
@@ -178,6 +178,13 @@ vision::TargetTrackerConfig parse_dat(const YAML::Node& n, const std::string& so
     throw std::invalid_argument(source + ": auv.dat.rotation: only our KCF estimates the rotation (tracker kcf or bacf, not " +
                                 c.tracker + ")");
   }
+  // Small turns taken only in part (0 by default: the servo's heading needs every turn).
+  if (n["small_turn_deg"] && !rotation) {
+    throw std::invalid_argument(source + ": auv.dat.small_turn_deg: needs auv.dat.rotation: true");
+  }
+  const double small_turn = get<double>(n, "small_turn_deg", c.trackers.kcf.rotation.small_turn_deg, source, p);
+  c.trackers.kcf.rotation.small_turn_deg = small_turn;
+  c.trackers.bacf.rotation.small_turn_deg = small_turn;
   c.phog_loss_threshold = get<double>(n, "phog_loss_threshold", c.phog_loss_threshold, source, p);
   c.phog_min_cell_px = get<double>(n, "phog_min_cell_px", c.phog_min_cell_px, source, p);
   c.lose_at_border = get<bool>(n, "lose_at_border", c.lose_at_border, source, p);

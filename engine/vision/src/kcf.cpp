@@ -117,7 +117,7 @@ class Kcf final : public Tracker {
     histogram_.clear();
     log_factors_.clear();
     if (config_.color_histogram.enabled) histogram_.learn(patch_, target_in_patch(x), 1.0);
-    if (config_.scale.enabled) scale_filter_.init(frame, centre_, target_size_, angle_);
+    if (config_.scale.enabled) scale_filter_.init(frame, centre_, target_size_, taken_turn());
     if (config_.rotation.enabled) rotation_filter_.init(frame, centre_, target_size_, angle_);
   }
 
@@ -166,14 +166,14 @@ class Kcf final : public Tracker {
     // along the window's axes (turned by the target's angle).
     const double px_per_cell_x = config_.cell_size_px * z.window.width / patch_size_.width;
     const double px_per_cell_y = config_.cell_size_px * z.window.height / patch_size_.height;
-    const cv::Point2d shift = turn({peak.shift.x * px_per_cell_x, peak.shift.y * px_per_cell_y}, angle_);
+    const cv::Point2d shift = turn({peak.shift.x * px_per_cell_x, peak.shift.y * px_per_cell_y}, taken_turn());
     centre_ = clamp_to(frame, z.centre + shift);
     velocity_ += config_.velocity_rate * ((centre_ - held_centre_) - velocity_);
 
     // 2. Scale (DSST) at the new position, and the colour model's rescue for a target that
     //    changes its shape.
     if (config_.scale.enabled) {
-      scale_ = scale_filter_.estimate(frame, centre_, scale_, angle_);
+      scale_ = scale_filter_.estimate(frame, centre_, scale_, taken_turn());
       if (config_.color_scale.enabled && config_.color_histogram.enabled && !histogram_.empty()) rescue_scale(z);
     }
     // 3. The in-plane rotation at the new position and scale.
@@ -217,21 +217,30 @@ class Kcf final : public Tracker {
     // The tracker's centre is pixel-centre (box()); the size at the same aspect, such that the
     // upright box of the target, turned as it is, has the area of `to`.
     centre_ = {to.x + 0.5 * to.width - 0.5, to.y + 0.5 * to.height - 0.5};
-    const double factor = std::sqrt(to.area() / bounding_size(target_size_, angle_).area());
+    const double factor = std::sqrt(to.area() / bounding_size(target_size_, taken_turn()).area());
     scale_ = config_.scale.enabled ? scale_filter_.clamp(factor) : scale_;
     velocity_ = {};
     return box();
   }
+  // The turn the tracker samples and reports: the rotation filter's estimate angle_, small turns
+  // taken only in part (RotationFilterConfig::small_turn_deg). The rotation filter itself samples
+  // at angle_, so its estimate is not held back by this.
+  [[nodiscard]] double taken_turn() const {
+    const double small = config_.rotation.small_turn_deg * CV_PI / 180.0;
+    if (small <= 0.0) return angle_;
+    const double r = angle_ / small;
+    return angle_ * (1.0 - std::exp(-r * r));
+  }
   // The box of the current centre and scale (frame px, pixel-centre centre); turned, its upright
   // bounding box.
   [[nodiscard]] cv::Rect2d box() const {
-    const cv::Size2d size = bounding_size({target_size_.width * scale_, target_size_.height * scale_}, angle_);
+    const cv::Size2d size = bounding_size({target_size_.width * scale_, target_size_.height * scale_}, taken_turn());
     return {centre_.x + 0.5 - 0.5 * size.width, centre_.y + 0.5 - 0.5 * size.height, size.width, size.height};
   }
   [[nodiscard]] std::optional<OrientedBox> do_oriented() const override {
     if (!config_.rotation.enabled) return std::nullopt;
     return OrientedBox{{centre_.x + 0.5, centre_.y + 0.5}, {target_size_.width * scale_, target_size_.height * scale_},
-                       angle_};
+                       taken_turn()};
   }
 
   // 3. Learning at the estimated position and scale: new coefficients (eq. 17), then linear
@@ -249,7 +258,7 @@ class Kcf final : public Tracker {
       cv::addWeighted(alpha_spectrum_, 1.0 - config_.interp_factor, alpha, config_.interp_factor, 0.0,
                       alpha_spectrum_);
     }
-    if (config_.scale.enabled) scale_filter_.learn(frame, centre_, scale_, angle_);
+    if (config_.scale.enabled) scale_filter_.learn(frame, centre_, scale_, taken_turn());
     if (config_.rotation.enabled) rotation_filter_.learn(frame, centre_, scale_, angle_);
     if (config_.color_histogram.enabled) {
       histogram_.learn(patch_, target_in_patch(x), config_.color_histogram.learning_rate);
@@ -285,7 +294,7 @@ class Kcf final : public Tracker {
   // full complex spectra into spectra_ for the background-aware one.
   Sample features(const cv::Mat& frame, const cv::Point2d& centre) {
     const detail::ImageWindow w = detail::sample_window(
-        frame, centre, {window_size_.width * scale_, window_size_.height * scale_}, patch_size_, angle_);
+        frame, centre, {window_size_.width * scale_, window_size_.height * scale_}, patch_size_, taken_turn());
     patch_ = w.pixels;  // for the colour histogram
     if (w.pixels.channels() == 1) {
       compute_fhog(w.pixels, config_.cell_size_px, planes_);
@@ -311,7 +320,7 @@ class Kcf final : public Tracker {
   // mapped from frame px by the window's resampling.
   [[nodiscard]] cv::Rect2d target_in_patch(const Sample& s) const {
     const double fx = patch_size_.width / s.window.width, fy = patch_size_.height / s.window.height;
-    const cv::Point2d offset = turn(centre_ - s.centre, -angle_);
+    const cv::Point2d offset = turn(centre_ - s.centre, -taken_turn());
     const cv::Point2d c{0.5 * (patch_size_.width - 1) + offset.x * fx, 0.5 * (patch_size_.height - 1) + offset.y * fy};
     const cv::Size2d size{target_size_.width * scale_ * fx, target_size_.height * scale_ * fy};
     return {c.x + 0.5 - 0.5 * size.width, c.y + 0.5 - 0.5 * size.height, size.width, size.height};
@@ -323,7 +332,7 @@ class Kcf final : public Tracker {
   void rescue_scale(const Sample& z) {
     const ColorScaleConfig& c = config_.color_scale;
     const double fx = patch_size_.width / z.window.width, fy = patch_size_.height / z.window.height;
-    const cv::Point2d offset = turn(centre_ - z.centre, -angle_);
+    const cv::Point2d offset = turn(centre_ - z.centre, -taken_turn());
     const cv::Point2d centre{0.5 * (patch_size_.width - 1) + offset.x * fx, 0.5 * (patch_size_.height - 1) + offset.y * fy};
     const cv::Size2d size{target_size_.width * scale_ * fx, target_size_.height * scale_ * fy};
     log_factors_.push_back(
@@ -365,7 +374,7 @@ class Kcf final : public Tracker {
   cv::Size2d target_size_;  // at init, frame px
   cv::Point2d centre_;      // pixel-centre coordinates
   double scale_ = 1.0;
-  double angle_ = 0.0;      // radians, clockwise on screen (rotation)
+  double angle_ = 0.0;      // radians, clockwise on screen: the rotation filter's estimate (taken_turn())
   cv::Point2d velocity_;    // frame px per frame, smoothed (motion_prediction)
   cv::Point2d held_centre_, held_velocity_;  // before the last estimate (hold)
   double held_scale_ = 1.0, held_angle_ = 0.0;
@@ -448,6 +457,7 @@ void RotationFilterConfig::validate(std::string_view prefix) const {
   detail::require_above(prefix, "lambda", lambda, 0.0, 1.0);
   detail::require_above(prefix, "learning_rate", learning_rate, 0.0, 1.0);
   detail::require_in_range(prefix, "anchor_weight", anchor_weight, 0.0, 1.0);
+  detail::require_in_range(prefix, "small_turn_deg", small_turn_deg, 0.0, 90.0);
 }
 
 void ColorScaleConfig::validate(std::string_view prefix) const {

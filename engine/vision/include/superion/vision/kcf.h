@@ -53,7 +53,8 @@ struct ScaleFilterConfig {
 // axes, and the tracker reports the turned box (Tracker::oriented()): the servo sees the corners
 // turn, and the upright box is their bounding box. A camera looking down from a vehicle that yaws
 // sees exactly this. Off by default: on upright scenes (the development sequences) it costs
-// accuracy (docs/vision.md, "The rotation filter").
+// accuracy, less with small turns taken in part (small_turn_deg; docs/vision.md, "The rotation
+// filter").
 struct RotationFilterConfig {
   bool enabled = false;
   int number_of_angles = 17;     // odd, [3, 65]
@@ -66,6 +67,14 @@ struct RotationFilterConfig {
   // one: without it a slow turn is learnt into the adaptive model and the angle lags behind it,
   // and on a deforming target the angle wanders. [0, 1]
   double anchor_weight = 0.5;
+  // Turns well below this are taken only in part: the tracker samples and reports the target turned
+  // by t(a) = a * (1 - exp(-(a / small_turn)^2)) of the filter's estimate a, which is a beyond about
+  // twice small_turn and a^3 / small_turn^2 near 0. The filter itself goes on estimating a from its
+  // own samples, so a real turn builds up and comes through; the few degrees that the estimate
+  // wanders on a deforming upright target turn nothing. 0 takes every turn as estimated, as a
+  // servo holding its heading needs (the engine); the evaluator's "+rot" trackers take 15, scored
+  // against upright boxes (docs/vision.md, "The rotation filter"). Degrees, [0, 90].
+  double small_turn_deg = 0.0;
 
   void validate(std::string_view prefix = "rotation") const;
 };
