@@ -108,6 +108,38 @@ cv::Vec3d reference_lab_planes(const cv::Vec3b& bgr) {
   return {L / 100.0 - 0.5, (500.0 * (f(X) - f(Y)) + 128.0) / 255.0 - 0.5, (200.0 * (f(Y) - f(Z)) + 128.0) / 255.0 - 0.5};
 }
 
+// The turned window at a turn near 0 is the upright window: the same pixels where that one copies
+// the frame's, and within half a grey level on average where it interpolates (OpenCV's bilinear
+// weights are fixed point). Before, the turned window was resampled from a window rounded up to a pixel more: a
+// turn of 1e-7 rad blurred it by about a pixel (a mean difference of 1.2 grey levels on a copy).
+TEST(ImageWindow, ATurnNearZeroGivesTheUprightWindow) {
+  cv::Mat frame(360, 480, CV_8UC1);
+  cv::randu(frame, 0, 256);
+  struct Case {
+    cv::Size2d size;
+    cv::Size out;
+    double max_mean_difference;
+  };
+  for (const Case& c : {Case{{64.0, 64.0}, {64, 64}, 0.0},       // a copy
+                        Case{{30.0, 80.0}, {64, 160}, 0.5},      // enlarged
+                        Case{{200.0, 190.0}, {128, 120}, 0.5}})  // shrunk by less than 2
+  {
+    SCOPED_TRACE(c.size.width);
+    const detail::ImageWindow upright = detail::sample_window(frame, {200.5, 150.5}, c.size, c.out);
+    for (const double angle : {1e-7, -1e-7}) {
+      // At the upright window's own (whole-pixel) centre and size.
+      const detail::ImageWindow turned = detail::sample_window(frame, upright.centre, upright.size, c.out, angle);
+      ASSERT_EQ(turned.pixels.size(), upright.pixels.size());
+      // Inside: at the edge the upright window's resize replicates its own border where the turned
+      // one reads the frame's next pixel.
+      const cv::Rect inside{1, 1, c.out.width - 2, c.out.height - 2};
+      cv::Mat difference;
+      cv::absdiff(turned.pixels(inside), upright.pixels(inside), difference);
+      EXPECT_LE(cv::mean(difference)[0], c.max_mean_difference) << angle;
+    }
+  }
+}
+
 TEST(ImageWindow, LabPlanesEqualTheDefinitionToFloatPrecision) {
   cv::Mat bgr(32, 32, CV_8UC3);
   cv::RNG rng(3);

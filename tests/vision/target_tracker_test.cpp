@@ -145,6 +145,48 @@ TEST(Dat, WithTheRotationFilterTheCornersTurnWithTheTarget) {
   }
 }
 
+// A thin target going away (Crossing's pedestrian in a frame of half size: 8.5 px wide at first,
+// 7 px later) and turning slowly. With the rotation filter its PHOG is taken from the target seen
+// upright, which must work below 8 px a side as the upright box's does. (It did not: to_gray8
+// refused the patch once the box was 7 px wide, and the target was lost on every frame after.)
+// While the turn is a fraction of a degree, its PHOG distances are those of the upright box's.
+TEST(Dat, AThinTurningTargetIsTrackedWithTheRotationFilterBelow8Pixels) {
+  const cv::Mat background = testing::textured_image({240, 180}, 57);
+  cv::Mat figure(60, 20, CV_8UC3, cv::Scalar(40, 60, 200));
+  cv::rectangle(figure, cv::Rect{3, 6, 14, 16}, cv::Scalar(220, 220, 230), cv::FILLED);
+  cv::rectangle(figure, cv::Rect{6, 36, 8, 20}, cv::Scalar(20, 20, 20), cv::FILLED);
+  const double step = 0.2 * CV_PI / 180.0;
+  const cv::Point2d centre{120.0, 90.0};
+  constexpr int kFrames = 30;
+  const auto width = [](int k) { return 10.0 - 5.0 * k / kFrames; };  // 10 -> 5 px, 3:1
+  const auto frame = [&](int k) {
+    cv::Mat small;
+    cv::resize(figure, small, cv::Size{int(std::lround(width(k))), int(std::lround(3.0 * width(k)))}, 0, 0, cv::INTER_AREA);
+    return testing::paste_turned(background, small, centre, k * step);
+  };
+  std::vector<float> upright_distances;
+  for (const bool rotation : {false, true}) {
+    TargetTrackerConfig config = config_with("bacf");
+    config.trackers.bacf.rotation.enabled = rotation;
+    config.redetect_interval_frames = 0;
+    TargetTracker dat(config);
+    ASSERT_TRUE(dat.start(frame(0), {115.0, 75.0, 10.0, 30.0}).is_ok());
+    double narrowest = 1e9;
+    for (int k = 1; k <= kFrames; ++k) {
+      const TrackFrame r = dat.process(frame(k));
+      ASSERT_TRUE(r.has_target()) << rotation << " " << k << ": " << r.note;
+      EXPECT_LT(std::hypot(r.box.x + 0.5 * r.box.width - centre.x, r.box.y + 0.5 * r.box.height - centre.y), 2.0) << k;
+      narrowest = std::min(narrowest, r.box.width);
+      if (!rotation) {
+        upright_distances.push_back(r.phog_distance);
+      } else if (k <= 3) {
+        EXPECT_NEAR(r.phog_distance, upright_distances[std::size_t(k - 1)], 0.05) << k;
+      }
+    }
+    EXPECT_LT(narrowest, 7.5) << rotation;  // the case: a box below 8 px
+  }
+}
+
 // A target the detector finds turned by 30 degrees (after it was covered): with the rotation
 // filter the tracker starts turned as the homography's corners are, so the tracked corners go on
 // from them instead of jumping to their upright box.

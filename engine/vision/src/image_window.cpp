@@ -143,14 +143,23 @@ ImageWindow sample_window(const cv::Mat& frame, const cv::Point2d& centre, const
   if (angle == 0.0) return sample_window(frame, centre, size, out_size);
   CV_Assert(!frame.empty() && out_size.width > 0 && out_size.height > 0 && size.width > 0.0 && size.height > 0.0);
   const double c = std::cos(angle), s = std::sin(angle);
-  // Output px per frame px along the window's own axes, and the upright window that holds the
-  // turned one (a pixel more each way for the bilinear taps), sampled at the finer of the two.
+  // Output px per frame px along the window's own axes. The upright window that holds the turned
+  // one, in whole frame pixels (a pixel more each way for the bilinear taps), is taken as it is
+  // unless the output shrinks it by 2 or more, as sample_window itself does; then it is area
+  // averaged to the finer of the two axes' resolutions first. So the turn's bilinear map is the
+  // only interpolation, and a turn near 0 gives the upright window's pixels. (Resampling it to a
+  // size rounded up from the turned box's bounds interpolated twice: a turn of 1e-7 rad blurred
+  // the window by about a pixel, enough to change the trackers' results on small targets.)
   const double sx = out_size.width / size.width, sy = out_size.height / size.height;
   const double rho = std::max(sx, sy);
-  const cv::Size2d upright = bounding_size(size, angle) + cv::Size2d{2.0 / rho, 2.0 / rho};
-  const ImageWindow big = sample_window(frame, centre, upright,
-                                        {std::max(1, int(std::ceil(upright.width * rho))),
-                                         std::max(1, int(std::ceil(upright.height * rho)))});
+  const bool shrinking = rho <= 0.5;
+  const double r = shrinking ? rho : 1.0;
+  const cv::Size2d upright = bounding_size(size, angle) + cv::Size2d{2.0 / r, 2.0 / r};
+  const cv::Size whole{std::max(1, int(std::ceil(upright.width))), std::max(1, int(std::ceil(upright.height)))};
+  const ImageWindow big = sample_window(
+      frame, centre, whole,
+      shrinking ? cv::Size{std::max(1, int(std::ceil(whole.width * r))), std::max(1, int(std::ceil(whole.height * r)))}
+                : whole);
   // Frame px per big px, and the big pixel of `centre`.
   const double rx = big.size.width / big.pixels.cols, ry = big.size.height / big.pixels.rows;
   const cv::Point2d at{0.5 * (big.pixels.cols - 1) + (centre.x - big.centre.x) / rx,

@@ -54,20 +54,32 @@ void set_tracked_box(TrackFrame& result, const cv::Rect2d& box, const Tracker& t
   result.corners = turned ? box_corners(*turned) : box_corners(box);
 }
 
-// The target in `frame` seen upright: the turned box's pixels resampled into its own axes
-// (bilinear, the border replicated), so that its PHOG compares with the upright model's.
+// The target in `frame` seen upright, in 8-bit grey: the turned box's pixels resampled into its own
+// axes (bilinear, the border replicated), so that its PHOG compares with the upright model's.
 // (cv::warpAffine, not the trackers' turned sample_window: DAT's frames may be 16-bit, float or
-// 4-channel, which that one does not take.)
-cv::Mat upright_patch(const cv::Mat& frame, const OrientedBox& turned) {
+// 4-channel, which that one does not take.) The patch is sampled with kMargin pixels of context
+// each side and converted to grey before the target's part is cut out: to_gray8 takes no image
+// below 8 px a side, and a target of 7 px, which the upright box's PHOG takes, was lost on every
+// frame once turned.
+Result<cv::Mat> upright_gray_patch(const cv::Mat& frame, const OrientedBox& turned) {
+  constexpr int kMargin = 4;
   const cv::Size size{std::max(1, int(std::lround(turned.size.width))), std::max(1, int(std::lround(turned.size.height)))};
   const double c = std::cos(turned.angle), s = std::sin(turned.angle);
-  // Patch pixel centre (u, v) lies at (u + 0.5 - W / 2, v + 0.5 - H / 2) along the turned axes from
-  // the centre (edge coordinates); frame pixel centres are at integer + 0.5.
-  const double du = 0.5 - 0.5 * size.width, dv = 0.5 - 0.5 * size.height;
-  const cv::Matx23d to_frame(c, -s, turned.centre.x - 0.5 + c * du - s * dv, s, c, turned.centre.y - 0.5 + s * du + c * dv);
+  // The centre moved by at most half a pixel so that the patch's pixels lie on the frame's when
+  // unturned, as the upright box's crop does (compute_phog rounds its corner to a whole pixel): a
+  // turn near 0 then reads the crop's pixels, not a half-pixel bilinear blur of them.
+  const cv::Point2d centre{std::round(turned.centre.x - 0.5 * size.width) + 0.5 * size.width,
+                           std::round(turned.centre.y - 0.5 * size.height) + 0.5 * size.height};
+  // Patch pixel centre (u, v) lies at (u + 0.5 - kMargin - W / 2, v + 0.5 - kMargin - H / 2) along
+  // the turned axes from the centre (edge coordinates); frame pixel centres are at integer + 0.5.
+  const double du = 0.5 - kMargin - 0.5 * size.width, dv = 0.5 - kMargin - 0.5 * size.height;
+  const cv::Matx23d to_frame(c, -s, centre.x - 0.5 + c * du - s * dv, s, c, centre.y - 0.5 + s * du + c * dv);
   cv::Mat patch;
-  cv::warpAffine(frame, patch, to_frame, size, cv::INTER_LINEAR | cv::WARP_INVERSE_MAP, cv::BORDER_REPLICATE);
-  return patch;
+  cv::warpAffine(frame, patch, to_frame, {size.width + 2 * kMargin, size.height + 2 * kMargin},
+                 cv::INTER_LINEAR | cv::WARP_INVERSE_MAP, cv::BORDER_REPLICATE);
+  Result<cv::Mat> gray = to_gray8(patch);
+  if (!gray) return gray;
+  return gray.value()(cv::Rect{kMargin, kMargin, size.width, size.height});
 }
 
 }  // namespace
@@ -338,9 +350,14 @@ Result<double> TargetTracker::phog_distance(const cv::Mat& frame, const cv::Rect
   const int levels = phog_levels_for(upright ? box : cv::Rect2d{{0.0, 0.0}, turned->size});
   PhogConfig phog_config = config_.model.phog;
   phog_config.levels = levels;
-  const cv::Mat patch = upright ? cv::Mat() : upright_patch(frame, *turned);
-  const Result<Phog> phog = upright ? compute_phog(frame, box, phog_config)
-                                    : compute_phog(patch, cv::Rect2d{{0.0, 0.0}, patch.size()}, phog_config);
+  Result<Phog> phog = Result<Phog>::error("no patch");
+  if (upright) {
+    phog = compute_phog(frame, box, phog_config);
+  } else {
+    const Result<cv::Mat> patch = upright_gray_patch(frame, *turned);
+    if (!patch) return Result<double>::error(patch.error());
+    phog = compute_phog(patch.value(), phog_config);
+  }
   if (!phog) return Result<double>::error(phog.error());
   return chi_square_distance(phog.value().histogram, model_->phog_by_levels[std::size_t(levels)].histogram);
 }
