@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <limits>
 
 namespace superion::vision {
@@ -45,6 +47,33 @@ TEST(Quad, BoundingBoxAndClipping) {
   EXPECT_EQ(clip_to_image(box, {40, 20}), (cv::Rect2d{0, 0, 40, 20}));
   EXPECT_EQ(clip_to_image({50, 50, 10, 10}, {40, 20}).area(), 0.0);
   EXPECT_EQ(clip_to_image({std::numeric_limits<double>::quiet_NaN(), 0, 5, 5}, {40, 20}).area(), 0.0);
+}
+
+// The upright box of a turned box, and of the ellipse inscribed in it: equal at quarter turns, the
+// ellipse's within the box's otherwise, and a square's ellipse (a disc) the same at every turn.
+TEST(Quad, TheUprightBoundsOfATurnedBoxAndOfItsEllipse) {
+  const cv::Size2d size{40.0, 10.0};
+  for (const double quarter : {0.0, 0.5 * CV_PI, CV_PI}) {
+    const cv::Size2d box = bounding_size(size, quarter), ellipse = ellipse_bounding_size(size, quarter);
+    EXPECT_NEAR(box.width, ellipse.width, 1e-9);
+    EXPECT_NEAR(box.height, ellipse.height, 1e-9);
+  }
+  const double turn = CV_PI / 4.0;
+  const cv::Size2d box = bounding_size(size, turn), ellipse = ellipse_bounding_size(size, turn);
+  EXPECT_NEAR(box.width, 50.0 / std::sqrt(2.0), 1e-9);  // (40 + 10) cos 45
+  EXPECT_NEAR(ellipse.width, std::sqrt((1600.0 + 100.0) / 2.0), 1e-9);
+  EXPECT_LT(ellipse.width, box.width);
+  // The extreme points of the turned ellipse lie on it: x = a cos t cos u - b sin t sin u, at most
+  // the half-width (sampled).
+  double widest = 0.0;
+  for (int k = 0; k < 3600; ++k) {
+    const double u = 2.0 * CV_PI * k / 3600.0;
+    widest = std::max(widest, std::abs(20.0 * std::cos(turn) * std::cos(u) - 5.0 * std::sin(turn) * std::sin(u)));
+  }
+  EXPECT_NEAR(2.0 * widest, ellipse.width, 1e-3);
+  const cv::Size2d disc = ellipse_bounding_size({30.0, 30.0}, 0.3);
+  EXPECT_NEAR(disc.width, 30.0, 1e-9);
+  EXPECT_NEAR(disc.height, 30.0, 1e-9);
 }
 
 TEST(Quad, MeanCornerDistance) {

@@ -393,9 +393,9 @@ TEST(Kcf, TheRotationFilterFollowsATargetTurningInThePlane) {
       last_corner = mean_corner_distance(corners, box_corners(truth(k)));
       worst_corner = std::max(worst_corner, last_corner);
       if (o) {
-        // The update's box is the turned box's upright bounding box.
-        const cv::Rect2d bound = clip_to_image(bounding_box(corners), background.size());
-        EXPECT_NEAR(u.value().box.x, bound.x, 1e-6);
+        // The update's box is the upright box of the ellipse inscribed in the turned box.
+        const cv::Size2d bound = ellipse_bounding_size(o->size, o->angle);
+        EXPECT_NEAR(u.value().box.x, o->centre.x - 0.5 * bound.width, 1e-6);
         EXPECT_NEAR(u.value().box.width, bound.width, 1e-6);
       }
     }
@@ -426,14 +426,15 @@ TEST(Kcf, InitOnATurnedBoxStartsAtItsAngleWhenItEstimatesTheRotation) {
   const Result<TrackerUpdate> next = turning->update(frame);
   ASSERT_TRUE(next.is_ok());
   EXPECT_NEAR(turning->oriented()->angle, turn, 1.0 * CV_PI / 180.0);  // it stays where it started
-  // Moved elsewhere (the colour search's upright box of the same size), it keeps its turn and size.
-  const cv::Rect2d upright_box = bounding_box(box_corners(box));
+  // Moved elsewhere (the colour search's upright box of the same size as its own), it keeps its
+  // turn and size.
+  const cv::Rect2d upright_box = next.value().box;
   const double angle_before = turning->oriented()->angle;
   const std::optional<cv::Rect2d> moved = turning->relocate(upright_box + cv::Point2d{-40.0, 10.0});
   ASSERT_TRUE(moved.has_value());
   EXPECT_NEAR(moved->width, upright_box.width, 0.5);
   EXPECT_EQ(turning->oriented()->angle, angle_before);
-  EXPECT_NEAR(turning->oriented()->size.width, 90.0, 1.5);  // not the upright box's 103 px
+  EXPECT_NEAR(turning->oriented()->size.width, 90.0, 1.5);  // not its upright box's width, 87 px
   // Bad turned boxes are errors, and leave the tracker uninitialised.
   EXPECT_FALSE(turning->init(frame, OrientedBox{{240.0, 180.0}, {90.0, 54.0}, std::nan("")}).is_ok());
   EXPECT_FALSE(turning->initialized());
@@ -474,7 +475,7 @@ TEST(Kcf, SmallTurnsAreTakenOnlyInPart) {
       ASSERT_TRUE(u.is_ok()) << u.error();
       EXPECT_NEAR(kcf->oriented()->angle, taken, 0.5 * deg) << k;
       // The upright box is the taken turn's: 3 degrees widen the 90 x 54 box by less than a pixel.
-      const cv::Size2d bound = bounding_size(kcf->oriented()->size, kcf->oriented()->angle);
+      const cv::Size2d bound = ellipse_bounding_size(kcf->oriented()->size, kcf->oriented()->angle);
       EXPECT_NEAR(u.value().box.width, bound.width, 1e-6);
       if (turn_deg < 10.0) EXPECT_LT(u.value().box.width, 91.5);
     }

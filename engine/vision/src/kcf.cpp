@@ -215,9 +215,9 @@ class Kcf final : public Tracker {
       log_factors_ = held_log_factors_;
     }
     // The tracker's centre is pixel-centre (box()); the size at the same aspect, such that the
-    // upright box of the target, turned as it is, has the area of `to`.
+    // upright box of the target, turned as it is (box()), has the area of `to`.
     centre_ = {to.x + 0.5 * to.width - 0.5, to.y + 0.5 * to.height - 0.5};
-    const double factor = std::sqrt(to.area() / bounding_size(target_size_, taken_turn()).area());
+    const double factor = std::sqrt(to.area() / ellipse_bounding_size(target_size_, taken_turn()).area());
     scale_ = config_.scale.enabled ? scale_filter_.clamp(factor) : scale_;
     velocity_ = {};
     return box();
@@ -231,10 +231,12 @@ class Kcf final : public Tracker {
     const double r = angle_ / small;
     return angle_ * (1.0 - std::exp(-r * r));
   }
-  // The box of the current centre and scale (frame px, pixel-centre centre); turned, its upright
-  // bounding box.
+  // The box of the current centre and scale (frame px, pixel-centre centre); turned, the upright
+  // bounding box of the ellipse inscribed in the turned box. (The turned box's own bounding box
+  // widens a near-square loose box at every turn: on the bag, whose first box already bounds a
+  // turned one, it cost 0.02 of the thirteen-copy measure; docs/vision.md, "The rotation filter".)
   [[nodiscard]] cv::Rect2d box() const {
-    const cv::Size2d size = bounding_size({target_size_.width * scale_, target_size_.height * scale_}, taken_turn());
+    const cv::Size2d size = ellipse_bounding_size({target_size_.width * scale_, target_size_.height * scale_}, taken_turn());
     return {centre_.x + 0.5 - 0.5 * size.width, centre_.y + 0.5 - 0.5 * size.height, size.width, size.height};
   }
   [[nodiscard]] std::optional<OrientedBox> do_oriented() const override {

@@ -27,6 +27,13 @@ cv::Size2d bounding_size(const cv::Size2d& size, double angle) {
   return {c * size.width + s * size.height, s * size.width + c * size.height};
 }
 
+cv::Size2d ellipse_bounding_size(const cv::Size2d& size, double angle) {
+  // The ellipse's extent along x is sqrt((a cos)^2 + (b sin)^2) for semi-axes a and b.
+  const double c = std::cos(angle), s = std::sin(angle);
+  const double w = size.width, h = size.height;
+  return {std::sqrt(w * w * c * c + h * h * s * s), std::sqrt(w * w * s * s + h * h * c * c)};
+}
+
 OrientedBox oriented_box(const Quad& q) {
   const cv::Point2d across = (q[1] - q[0]) + (q[2] - q[3]);  // top and bottom, left to right
   const cv::Point2d centre = 0.25 * (q[0] + q[1] + q[2] + q[3]);

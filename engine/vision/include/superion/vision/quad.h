@@ -27,6 +27,12 @@ Quad box_corners(const OrientedBox& box);
 // The size of the upright bounding box of a box of `size` turned by `angle` radians.
 cv::Size2d bounding_size(const cv::Size2d& size, double angle);
 
+// The size of the upright bounding box of the ellipse inscribed in a box of `size` turned by
+// `angle` radians: the upright box of a turned target that does not fill its box's corners (a
+// person, a bag, a vehicle seen from above). The same as bounding_size at whole quarter turns; a
+// square's is the square at every angle.
+cv::Size2d ellipse_bounding_size(const cv::Size2d& size, double angle);
+
 // The turned box that stands for a quad (a detection's projected ROI): centred at the corners'
 // mean, turned as the mean of its top and bottom edges, as wide as their mean length and as high
 // as the mean of the left and right edges.
