@@ -257,31 +257,66 @@ void resample_scaled(const cv::Mat& src, const cv::Point2d& origin, const cv::Po
   }
 }
 
-void resample_affine(const cv::Mat& src, const cv::Matx23d& m, const cv::Size& out_size, cv::Mat& out) {
-  CV_Assert(!src.empty() && src.depth() == CV_8U && (src.channels() == 1 || src.channels() == 3));
-  CV_Assert(out_size.width > 0 && out_size.height > 0);
-  out.create(out_size, src.type());
-  const int channels = src.channels();
-  const int step = int(src.step[0]);
+namespace {
+
+// The rows of resample_affine. Inside: every output pixel's four taps lie in the source, so the
+// clamps (the replicated border) are left out; the taps and weights are the same either way.
+template <int Channels, bool Inside>
+void affine_rows(const cv::Mat& src, const cv::Matx23d& m, cv::Mat& out) {
+  const std::ptrdiff_t step = std::ptrdiff_t(src.step[0]);
   const std::uint8_t* base = src.ptr<std::uint8_t>();
   for (int v = 0; v < out.rows; ++v) {
     std::uint8_t* o = out.ptr<std::uint8_t>(v);
     double x = m(0, 1) * v + m(0, 2), y = m(1, 1) * v + m(1, 2);
     for (int u = 0; u < out.cols; ++u, x += m(0, 0), y += m(1, 0)) {
-      const double fx = std::floor(x), fy = std::floor(y);
-      const int i = int(fx), j = int(fy);
-      const int x0 = std::clamp(i, 0, src.cols - 1), x1 = std::clamp(i + 1, 0, src.cols - 1);
-      const int y0 = std::clamp(j, 0, src.rows - 1), y1 = std::clamp(j + 1, 0, src.rows - 1);
-      const float wx = float(x - fx), wy = float(y - fy);
-      const std::uint8_t* r0 = base + std::ptrdiff_t(y0) * step;
-      const std::uint8_t* r1 = base + std::ptrdiff_t(y1) * step;
-      for (int k = 0; k < channels; ++k) {
-        const float p00 = r0[x0 * channels + k], p01 = r0[x1 * channels + k];
-        const float p10 = r1[x0 * channels + k], p11 = r1[x1 * channels + k];
-        const float top = p00 + wx * (p01 - p00), bottom = p10 + wx * (p11 - p10);
-        o[u * channels + k] = cv::saturate_cast<std::uint8_t>(top + wy * (bottom - top));
+      // Inside, x and y are positive: truncation is the floor (std::floor is a library call on
+      // the baseline x86-64 target, a third of the time here).
+      const int i = Inside ? int(x) : int(std::floor(x)), j = Inside ? int(y) : int(std::floor(y));
+      const float wx = float(x - i), wy = float(y - j);
+      const std::uint8_t *p00, *p01, *p10, *p11;
+      if constexpr (Inside) {
+        p00 = base + j * step + std::ptrdiff_t(i) * Channels;
+        p01 = p00 + Channels;
+        p10 = p00 + step;
+        p11 = p10 + Channels;
+      } else {
+        const int x0 = std::clamp(i, 0, src.cols - 1), x1 = std::clamp(i + 1, 0, src.cols - 1);
+        const int y0 = std::clamp(j, 0, src.rows - 1), y1 = std::clamp(j + 1, 0, src.rows - 1);
+        p00 = base + y0 * step + std::ptrdiff_t(x0) * Channels;
+        p01 = base + y0 * step + std::ptrdiff_t(x1) * Channels;
+        p10 = base + y1 * step + std::ptrdiff_t(x0) * Channels;
+        p11 = base + y1 * step + std::ptrdiff_t(x1) * Channels;
+      }
+      for (int k = 0; k < Channels; ++k) {
+        const float a = p00[k], b = p01[k], c = p10[k], d = p11[k];
+        const float top = a + wx * (b - a), bottom = c + wx * (d - c);
+        o[u * Channels + k] = cv::saturate_cast<std::uint8_t>(top + wy * (bottom - top));
       }
     }
+  }
+}
+
+}  // namespace
+
+void resample_affine(const cv::Mat& src, const cv::Matx23d& m, const cv::Size& out_size, cv::Mat& out) {
+  CV_Assert(!src.empty() && src.depth() == CV_8U && (src.channels() == 1 || src.channels() == 3));
+  CV_Assert(out_size.width > 0 && out_size.height > 0);
+  out.create(out_size, src.type());
+  // The map is affine, so its extremes are at the output's corners: inside when all four map to
+  // [0, size - 1) on both axes (a margin of a hundredth of a pixel for the rounding of the
+  // accumulated position).
+  bool inside = true;
+  for (const cv::Point2d corner : {cv::Point2d{0, 0}, cv::Point2d{double(out_size.width - 1), 0},
+                                   cv::Point2d{0, double(out_size.height - 1)},
+                                   cv::Point2d{double(out_size.width - 1), double(out_size.height - 1)}}) {
+    const double x = m(0, 0) * corner.x + m(0, 1) * corner.y + m(0, 2);
+    const double y = m(1, 0) * corner.x + m(1, 1) * corner.y + m(1, 2);
+    inside = inside && x >= 0.01 && y >= 0.01 && x < src.cols - 1.01 && y < src.rows - 1.01;
+  }
+  if (src.channels() == 1) {
+    inside ? affine_rows<1, true>(src, m, out) : affine_rows<1, false>(src, m, out);
+  } else {
+    inside ? affine_rows<3, true>(src, m, out) : affine_rows<3, false>(src, m, out);
   }
 }
 
