@@ -10,6 +10,7 @@ auv:
   dat:
     tracker: kcf             # our HOG+Lab KCF with scale estimation; here the servo settles closer than with bacf (docs/vision.md)
     rotation: true           # the down-looking camera sees the vehicle's yaw as the target's turn: the corners turn with it
+    small_turn_deg: 0        # every turn as estimated: the servo holds the heading (DAT's default, 15, lets a few degrees go)
     phog_loss_threshold: 0.8
     working_scale: 1.0       # the simulated target is small at 3 m: SIFT on the full frame
   ibvs:

@@ -25,8 +25,10 @@ auv:
   preview: {rate_hz: 5, width_px: 320, jpeg_quality: 70}
   # Our KCF (HOG + Lab, scale, confidence) with its rotation filter: the down-looking camera sees the
   # vehicle's yaw as the target's turn, and the servo holds the heading on the turned corners
-  # (docs/vision.md, "The rotation filter"). For a forward-looking camera, rotation: false.
-  dat: {tracker: kcf, rotation: true, phog_loss_threshold: 0.8}
+  # (docs/vision.md, "The rotation filter"), every turn as estimated (small_turn_deg: 0; DAT's
+  # default, 15, lets a few degrees go, which the heading should not). For a forward-looking camera,
+  # leave both keys out.
+  dat: {tracker: kcf, rotation: true, small_turn_deg: 0, phog_loss_threshold: 0.8}
   ibvs:
     camera: {fx_px: 500, fy_px: 500, cx_px: 320, cy_px: 240, width_px: 640, height_px: 480}
     camera_mount: {translation_m: [0.6, 0.0, 0.2], rpy_deg: [0, 0, 90]}   # T_robot_camera

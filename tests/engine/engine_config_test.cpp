@@ -31,6 +31,7 @@ TEST(EngineConfig, TheSimulationConfigurationLoads) {
   EXPECT_TRUE(c.hrov);
   EXPECT_EQ(c.auv_config.dat.tracker, "kcf");
   EXPECT_TRUE(c.auv_config.dat.trackers.kcf.rotation.enabled);  // the down-looking camera
+  EXPECT_EQ(c.auv_config.dat.trackers.kcf.rotation.small_turn_deg, 0.0);  // the heading
   EXPECT_DOUBLE_EQ(c.auv_config.ibvs.desired.width_fraction, 0.2);
   EXPECT_EQ(c.hrov_config.model, "amphora");
 }
@@ -65,20 +66,26 @@ TEST(EngineConfig, OutOfRangeValuesNameTheKey) {
 }
 
 TEST(EngineConfig, TheRotationFilterIsOnlyForOurKcf) {
-  const EngineConfig off = parse_engine_config("auv: {dat: {tracker: kcf}}\n", "t", SUPERION_SOURCE_DIR);
+  // On by default, small turns taken in part; off when asked.
+  const EngineConfig plain = parse_engine_config("auv: {dat: {tracker: kcf}}\n", "t", SUPERION_SOURCE_DIR);
+  EXPECT_TRUE(plain.auv_config.dat.trackers.kcf.rotation.enabled);
+  EXPECT_EQ(plain.auv_config.dat.trackers.kcf.rotation.small_turn_deg, 15.0);
+  const EngineConfig off = parse_engine_config("auv: {dat: {tracker: kcf, rotation: false}}\n", "t", SUPERION_SOURCE_DIR);
   EXPECT_FALSE(off.auv_config.dat.trackers.kcf.rotation.enabled);
+  EXPECT_FALSE(off.auv_config.dat.trackers.bacf.rotation.enabled);
+  // Another tracker by default: nothing to estimate it, no error.
+  EXPECT_NO_THROW(parse_engine_config("auv: {dat: {tracker: struck}}\n", "t", SUPERION_SOURCE_DIR));
   const EngineConfig on = parse_engine_config("auv: {dat: {tracker: bacf, rotation: true}}\n", "t", SUPERION_SOURCE_DIR);
   EXPECT_TRUE(on.auv_config.dat.trackers.kcf.rotation.enabled);
   EXPECT_TRUE(on.auv_config.dat.trackers.bacf.rotation.enabled);
   EXPECT_THAT(error_of("auv: {dat: {tracker: struck, rotation: true}}\n"), HasSubstr("auv.dat.rotation"));
   EXPECT_THAT(error_of("auv: {dat: {rotation: often}}\n"), HasSubstr("auv.dat.rotation"));
-  // Small turns are taken whole unless asked (the servo's heading), and the key needs the filter.
-  EXPECT_EQ(on.auv_config.dat.trackers.bacf.rotation.small_turn_deg, 0.0);
-  const EngineConfig part =
-      parse_engine_config("auv: {dat: {tracker: bacf, rotation: true, small_turn_deg: 15}}\n", "t", SUPERION_SOURCE_DIR);
-  EXPECT_EQ(part.auv_config.dat.trackers.kcf.rotation.small_turn_deg, 15.0);
-  EXPECT_EQ(part.auv_config.dat.trackers.bacf.rotation.small_turn_deg, 15.0);
-  EXPECT_THAT(error_of("auv: {dat: {small_turn_deg: 15}}\n"), HasSubstr("auv.dat.small_turn_deg"));
+  // Every turn taken (the servo's heading), and the key needs the filter.
+  const EngineConfig whole =
+      parse_engine_config("auv: {dat: {tracker: bacf, small_turn_deg: 0}}\n", "t", SUPERION_SOURCE_DIR);
+  EXPECT_EQ(whole.auv_config.dat.trackers.kcf.rotation.small_turn_deg, 0.0);
+  EXPECT_EQ(whole.auv_config.dat.trackers.bacf.rotation.small_turn_deg, 0.0);
+  EXPECT_THAT(error_of("auv: {dat: {rotation: false, small_turn_deg: 15}}\n"), HasSubstr("auv.dat.small_turn_deg"));
   EXPECT_THAT(error_of("auv: {dat: {rotation: true, small_turn_deg: 120}}\n"), HasSubstr("small_turn_deg"));
   EXPECT_THAT(error_of("auv: {dat: {rotation: true, small_turn_deg: wide}}\n"), HasSubstr("auv.dat.small_turn_deg"));
 }
@@ -91,6 +98,8 @@ TEST(EngineConfig, LockMemoryIsOffByDefaultAndABoolean) {
 
 TEST(EngineConfig, TheVehicleExampleLoadsAndItsCalibrationReads) {
   const EngineConfig c = load_engine_config(std::string{SUPERION_SOURCE_DIR} + "/config/vehicle-example.yaml");
+  EXPECT_TRUE(c.auv_config.dat.trackers.kcf.rotation.enabled);
+  EXPECT_EQ(c.auv_config.dat.trackers.kcf.rotation.small_turn_deg, 0.0);
   EXPECT_EQ(c.auv_config.camera.source, "video");
   EXPECT_EQ(c.auv_config.vehicle_interface.kind, "cola2");
   EXPECT_EQ(c.auv_config.velocity_topic, "rt/superion/auv/controller/body_velocity_req");

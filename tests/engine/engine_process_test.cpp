@@ -234,7 +234,18 @@ std::optional<Turns> turn_after_servoing(int domain, bool rotation) {
   std::stringstream text;
   text << in.rdbuf();
   std::string yaml = text.str();
-  yaml.replace(yaml.find("  dat:\n"), 7, std::string("  dat:\n    rotation: ") + (rotation ? "true" : "false") + "\n");
+  // Its dat: section turns the filter on with every turn taken (small_turn_deg: 0); off, that key
+  // has to go too (it needs the filter).
+  const std::size_t on = yaml.find("    rotation: true");
+  const std::size_t small = yaml.find("    small_turn_deg: 0");
+  if (on == std::string::npos || small == std::string::npos || small < on) {
+    ADD_FAILURE() << "config/sim.yaml's dat: section has no 'rotation: true' followed by 'small_turn_deg: 0'";
+    return std::nullopt;
+  }
+  if (!rotation) {
+    yaml.erase(small, yaml.find('\n', small) + 1 - small);
+    yaml.replace(on, 18, "    rotation: false");
+  }
   yaml.replace(yaml.find("../models"), 9, src("models"));
   const std::filesystem::path config = std::filesystem::temp_directory_path() /
                                        ("superion-rotation-" + std::to_string(getpid()) + "-" + std::to_string(domain) + ".yaml");

@@ -54,7 +54,14 @@ TEST_P(DatTest, TracksAMovingTarget) {
     ASSERT_TRUE(r.has_target()) << "frame " << k << ": " << r.note;
     EXPECT_EQ(r.mode, TrackMode::track);
     EXPECT_GT(iou(r.box, Scene::box(at)), 0.6) << "frame " << k;
-    EXPECT_EQ(bounding_box(r.corners), r.box);
+    // The box is the corners' bounding box, or for our KCF, which turns them, that of the ellipse
+    // inscribed in them: about the same centre and within it.
+    const cv::Rect2d bound = bounding_box(r.corners);
+    EXPECT_NEAR(r.box.x + 0.5 * r.box.width, bound.x + 0.5 * bound.width, 1e-6);
+    EXPECT_NEAR(r.box.y + 0.5 * r.box.height, bound.y + 0.5 * bound.height, 1e-6);
+    EXPECT_LE(r.box.width, bound.width + 1e-6);
+    EXPECT_LE(r.box.height, bound.height + 1e-6);
+    if (GetParam() != "kcf" && GetParam() != "bacf") EXPECT_EQ(bound, r.box);
     EXPECT_TRUE(std::isfinite(r.phog_distance));
     EXPECT_LE(r.phog_distance, dat.config().phog_loss_threshold);
     EXPECT_EQ(r.image_size, (cv::Size{480, 360}));
@@ -119,6 +126,10 @@ TEST(Dat, WithTheRotationFilterTheCornersTurnWithTheTarget) {
   for (const bool rotation : {true, false}) {
     TargetTrackerConfig config = config_with("kcf");
     config.trackers.kcf.rotation.enabled = rotation;
+    // Every turn taken, as the servo's configurations have it. (With DAT's default, small turns
+    // taken in part, the corners lag by up to 10 px over the first frames, and the PHOG of the
+    // barred target loses some of them.)
+    config.trackers.kcf.rotation.small_turn_deg = 0.0;
     config.redetect_interval_frames = 0;  // the tracked corners only
     TargetTracker dat(config);
     ASSERT_TRUE(dat.start(frame(0), {180.0, 135.0, 120.0, 90.0}).is_ok());
@@ -168,6 +179,7 @@ TEST(Dat, AThinTurningTargetIsTrackedWithTheRotationFilterBelow8Pixels) {
   for (const bool rotation : {false, true}) {
     TargetTrackerConfig config = config_with("bacf");
     config.trackers.bacf.rotation.enabled = rotation;
+    config.trackers.bacf.rotation.small_turn_deg = 0.0;  // the turn as estimated: a patch is resampled
     config.redetect_interval_frames = 0;
     TargetTracker dat(config);
     ASSERT_TRUE(dat.start(frame(0), {115.0, 75.0, 10.0, 30.0}).is_ok());
@@ -444,6 +456,9 @@ int tracked_frames_of_a_small_target(double phog_min_cell_px) {
   patch.convertTo(patch, CV_8UC3, 0.4, 60);
   TargetTrackerConfig c;
   c.phog_min_cell_px = phog_min_cell_px;
+  // Upright: the box's own PHOG, whose levels this measures. (With the rotation filter the tracker
+  // holds the box well enough that every level loses no frame either.)
+  c.trackers.bacf.rotation.enabled = false;
   // The rescaled boxes are two more draws of a noisy distance, and keep some of every level's
   // false alarms (38 frames tracked instead of 35 or fewer): off, to measure the levels alone.
   c.phog_rescale_factor = 1.0;

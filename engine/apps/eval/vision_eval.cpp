@@ -217,33 +217,40 @@ class Dat final : public Method {
 
 // "dat" is DAT with its default tracker (bacf: our KCF with the background-aware filter),
 // "dat-<tracker>" DAT with that tracker (dat-kcf, dat-bacf, dat-struck, dat-opencv-kcf,
-// dat-opencv-csrt), and a plain tracker name is that tracker alone. A "+rot" suffix on a name whose
-// tracker is our KCF (dat, dat-kcf, dat-bacf, kcf, bacf) turns its rotation filter on, small turns
-// taken in part (kRotationSmallTurnDeg: scored against upright boxes, the few degrees the estimate
-// wanders on a deforming target cost more than they give; docs/vision.md, "The rotation filter").
+// dat-opencv-csrt), and a plain tracker name is that tracker alone. DAT's KCF estimates the
+// rotation (dat_tracker_options); a "+upright" suffix on dat, dat-kcf or dat-bacf turns that off,
+// and a "+rot" suffix on kcf or bacf turns it on as DAT has it, so that one run compares the two.
 // verbose: DAT prints its start-up note (the robustness runs repeat the plain run's start quietly).
 constexpr std::string_view kRotationSuffix = "+rot";
-constexpr double kRotationSmallTurnDeg = 15.0;
+constexpr std::string_view kUprightSuffix = "+upright";
+
+bool strip_suffix(std::string& name, std::string_view suffix) {
+  if (name.size() <= suffix.size() || name.compare(name.size() - suffix.size(), suffix.size(), suffix) != 0) return false;
+  name.resize(name.size() - suffix.size());
+  return true;
+}
 
 std::unique_ptr<Method> make_method(std::string name, bool verbose = true) {
-  const bool rotation = name.size() > kRotationSuffix.size() &&
-                        name.compare(name.size() - kRotationSuffix.size(), kRotationSuffix.size(), kRotationSuffix) == 0;
-  if (rotation) name.resize(name.size() - kRotationSuffix.size());
-  vision::TrackerOptions options;
-  for (vision::KcfConfig* c : {&options.kcf, &options.bacf}) {
-    c->rotation.enabled = rotation;
-    c->rotation.small_turn_deg = kRotationSmallTurnDeg;
-  }
+  const bool rotation = strip_suffix(name, kRotationSuffix);
+  const bool upright = !rotation && strip_suffix(name, kUprightSuffix);
   if (name == "dat" || name.rfind("dat-", 0) == 0) {
     vision::TargetTrackerConfig config;
     if (name != "dat") config.tracker = name.substr(4);
-    if (!vision::is_tracker_name(config.tracker)) return nullptr;
-    if (rotation && config.tracker != "kcf" && config.tracker != "bacf") return nullptr;
-    config.trackers.kcf.rotation = options.kcf.rotation;
-    config.trackers.bacf.rotation = options.bacf.rotation;
+    if (!vision::is_tracker_name(config.tracker) || rotation) return nullptr;
+    if (upright && config.tracker != "kcf" && config.tracker != "bacf") return nullptr;
+    if (upright) {
+      config.trackers.kcf.rotation.enabled = false;
+      config.trackers.bacf.rotation.enabled = false;
+    }
     return std::make_unique<Dat>(config, verbose);
   }
-  if (rotation && name != "kcf" && name != "bacf") return nullptr;
+  if (upright || (rotation && name != "kcf" && name != "bacf")) return nullptr;
+  vision::TrackerOptions options;
+  if (rotation) {
+    const vision::TrackerOptions dat = vision::dat_tracker_options();
+    options.kcf.rotation = dat.kcf.rotation;
+    options.bacf.rotation = dat.bacf.rotation;
+  }
   superion::Result<std::unique_ptr<vision::Tracker>> tracker = vision::make_tracker(name, options);
   if (!tracker) return nullptr;
   return std::make_unique<PlainTracker>(std::move(tracker).value());
@@ -253,7 +260,8 @@ std::vector<std::string> method_names() {
   std::vector<std::string> names{"dat"};
   for (const std::string& t : vision::tracker_names()) names.push_back("dat-" + t);
   for (const std::string& t : vision::tracker_names()) names.push_back(t);
-  for (const char* t : {"dat", "dat-kcf", "dat-bacf", "kcf", "bacf"}) names.push_back(std::string(t) + "+rot");
+  for (const char* t : {"dat", "dat-kcf", "dat-bacf"}) names.push_back(std::string(t) + std::string(kUprightSuffix));
+  for (const char* t : {"kcf", "bacf"}) names.push_back(std::string(t) + std::string(kRotationSuffix));
   return names;
 }
 
@@ -890,8 +898,8 @@ void add_vision_commands(CLI::App& app) {
   track->add_option("--gt", track_args->groundtruth, "ground-truth file (default DIR/groundtruth_rect.txt)");
   track->add_option("--tracker", track_args->trackers,
                     "tracker(s), repeat or comma-separate: dat (DAT with bacf), dat-<tracker>, kcf, bacf (our KCF with the "
-                    "background-aware filter), struck, opencv-kcf, opencv-csrt; +rot after dat, dat-kcf, dat-bacf, kcf "
-                    "or bacf turns on our KCF's rotation filter (dat+rot)")
+                    "background-aware filter), struck, opencv-kcf, opencv-csrt; DAT's KCF estimates the rotation: "
+                    "+upright after dat, dat-kcf or dat-bacf turns that off, +rot after kcf or bacf turns it on")
       ->required();
   track->add_flag("--tre", track_args->tre,
                   "also OTB temporal robustness: runs from 0, 10 %, ..., 70 % of the sequence to its end (mean AUC)");

@@ -170,15 +170,17 @@ vision::TargetTrackerConfig parse_dat(const YAML::Node& n, const std::string& so
                             "phog_rescale_factor", "hold_frames", "colour_search", "colour_min_ratio", "redetect_interval_frames", "reacquire_by_tracker", "working_scale", "max_features",
                             "ratio", "ransac_threshold_px", "min_inliers"});
   c.tracker = get<std::string>(n, "tracker", c.tracker, source, p);
-  // Our KCF's rotation filter (kcf, bacf): the tracked corners turn with the target.
+  // Our KCF's rotation filter (kcf, bacf; on by default): the tracked corners turn with the target.
+  // Asked for with another tracker, an error; by default it just does not apply.
   const bool rotation = get<bool>(n, "rotation", c.trackers.kcf.rotation.enabled, source, p);
   c.trackers.kcf.rotation.enabled = rotation;
   c.trackers.bacf.rotation.enabled = rotation;
-  if (rotation && c.tracker != "kcf" && c.tracker != "bacf") {
+  if (n["rotation"] && rotation && c.tracker != "kcf" && c.tracker != "bacf") {
     throw std::invalid_argument(source + ": auv.dat.rotation: only our KCF estimates the rotation (tracker kcf or bacf, not " +
                                 c.tracker + ")");
   }
-  // Small turns taken only in part (0 by default: the servo's heading needs every turn).
+  // Small turns taken only in part (15 degrees by default; 0, every turn, for a servo holding its
+  // heading from a down-looking camera: config/sim.yaml).
   if (n["small_turn_deg"] && !rotation) {
     throw std::invalid_argument(source + ": auv.dat.small_turn_deg: needs auv.dat.rotation: true");
   }

@@ -84,6 +84,16 @@ Result<cv::Mat> upright_gray_patch(const cv::Mat& frame, const OrientedBox& turn
 
 }  // namespace
 
+TrackerOptions dat_tracker_options() {
+  TrackerOptions o;
+  o.opencv_kcf.detect_threshold = 0.2;  // OpenCV's own default is 0.5
+  for (KcfConfig* c : {&o.kcf, &o.bacf}) {
+    c->rotation.enabled = true;
+    c->rotation.small_turn_deg = 15.0;
+  }
+  return o;
+}
+
 std::string_view to_string(TrackMode mode) {
   switch (mode) {
     case TrackMode::detect: return "detect";
@@ -346,7 +356,10 @@ TrackFrame TargetTracker::step(const cv::Mat& frame, TrackFrame result) {
 
 Result<double> TargetTracker::phog_distance(const cv::Mat& frame, const cv::Rect2d& box,
                                             const std::optional<OrientedBox>& turned) const {
-  const bool upright = !turned || turned->angle == 0.0;
+  // A turn that moves the box's corners by less than half a pixel is upright here: the PHOG of the
+  // box itself, as without the rotation filter, rather than of a resampled patch.
+  const bool upright =
+      !turned || 0.5 * std::hypot(turned->size.width, turned->size.height) * std::abs(std::sin(turned->angle)) < 0.5;
   const int levels = phog_levels_for(upright ? box : cv::Rect2d{{0.0, 0.0}, turned->size});
   PhogConfig phog_config = config_.model.phog;
   phog_config.levels = levels;

@@ -40,13 +40,17 @@ class ColourSearch;
 enum class TrackMode : std::uint8_t { detect = 0, track = 1, lost = 2, hold = 3 };
 std::string_view to_string(TrackMode mode);
 
+// DAT's trackers: the stand-alone defaults, except that OpenCV's KCF carries on at lower peaks
+// (DAT has its own loss check; below its threshold OpenCV's KCF stops moving and adapting) and our
+// KCF (kcf, bacf) estimates the target's in-plane rotation, small turns taken only in part
+// (rotation.small_turn_deg 15; docs/vision.md, "The rotation filter").
+TrackerOptions dat_tracker_options();
+
 struct TargetTrackerConfig {
   TargetModelConfig model{};
   DetectorConfig detector{};
   std::string tracker = "bacf";  // a name of tracker_names()
-  // DAT has its own loss check, so OpenCV's KCF is let to carry on at lower correlation peaks than
-  // its stand-alone default (0.5): below the threshold OpenCV's KCF stops moving and adapting.
-  TrackerOptions trackers{.opencv_kcf = {.detect_threshold = 0.2}};
+  TrackerOptions trackers = dat_tracker_options();
   double phog_loss_threshold = 0.9;    // chi-square PHOG distance above which the track is lost, (0, 2]
   // The PHOG check uses only the pyramid levels whose cells keep at least this many pixels on the
   // shorter side of the box (and of the model's ROI): a 4x4 grid over a 8x25 px box has cells of
