@@ -18,7 +18,7 @@
 #               "none noise blur dark jpeg half gray occlude reverse fast edge zoom reverse,zoom";
 #               none: the plain one; a comma chains kinds; `rotate`, the turning view, is not in
 #               the default so that the measure stays comparable with earlier sessions'; it
-#               judges the rotation filter, e.g. TRACKERS=dat,dat+rot CONDITIONS=rotate)
+#               judges the rotation filter, e.g. TRACKERS=dat,dat+upright CONDITIONS=rotate)
 #   JOBS        evaluator processes at once (default 1; AUCs do not depend on it, fps do)
 # Prints one line per sequence, copy and tracker, then each tracker's mean per sequence and over
 # both. Needs jq.

@@ -7,7 +7,7 @@ uint8 MODE_HOLD=3              # box predicted, target not seen on this frame (a
 std_msgs/Header header        # stamp: the stamp of the frame this was computed on
 uint8 mode                    # MODE_*
 ImagePoint[4] corners         # ROI corners, TL, TR, BR, BL
-ImageBox box                  # minimal upright box of the corners, clipped to the image
+ImageBox box                  # upright box of the target, clipped to the image: the bounding box of the corners, or, tracked turned, of the ellipse inscribed in them
 uint32 image_width
 uint32 image_height
 uint32 inliers                # homography inliers of the last detection

@@ -450,6 +450,30 @@ TEST(Kcf, InitOnATurnedBoxStartsAtItsAngleWhenItEstimatesTheRotation) {
   EXPECT_GT(iou(first.value().box, bounding_box(box_corners(box))), 0.9);
 }
 
+// A target turning on past half a turn (started at 170 degrees, 1.5 degrees a frame for 20
+// frames): the angle wraps to (-180, 180] and the corners go on following, where a bound at 180
+// degrees would hold the box there.
+TEST(Kcf, ATurnPastHalfATurnWraps) {
+  const cv::Mat background = testing::textured_image({480, 360}, 58);
+  const cv::Mat patch = testing::textured_image({90, 54}, 59, 60);
+  const double deg = CV_PI / 180.0;
+  const cv::Point2d centre{240.0, 180.0};
+  const auto turn_at = [&](int k) { return (170.0 + 1.5 * k) * deg; };
+  const auto frame = [&](int k) { return testing::paste_turned(background, patch, centre, turn_at(k)); };
+  KcfConfig config = bacf_config();
+  config.rotation.enabled = true;
+  std::unique_ptr<Tracker> kcf = make_kcf_tracker(config);
+  ASSERT_TRUE(kcf->init(frame(0), OrientedBox{centre, {90.0, 54.0}, turn_at(0)}).is_ok());
+  for (int k = 1; k <= 20; ++k) {
+    ASSERT_TRUE(kcf->update(frame(k)).is_ok());
+    const OrientedBox o = *kcf->oriented();
+    EXPECT_GT(o.angle, -CV_PI);
+    EXPECT_LE(o.angle, CV_PI);
+    EXPECT_LT(mean_corner_distance(box_corners(o), box_corners(OrientedBox{centre, {90.0, 54.0}, turn_at(k)})), 4.0) << k;
+  }
+  EXPECT_NEAR(kcf->oriented()->angle, std::remainder(turn_at(20), 2.0 * CV_PI), 3.0 * deg);  // -160 degrees
+}
+
 // With small_turn_deg, the turn the tracker takes (its samples, its corners, its upright box) is
 // a (1 - exp(-(a / small_turn)^2)) of the rotation filter's estimate a: almost nothing of 3 degrees,
 // all of 40. The estimate itself stays where it is, so the turn taken does not shrink frame by frame.

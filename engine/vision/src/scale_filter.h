@@ -6,6 +6,7 @@
 #include <opencv2/core.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <vector>
 
 #include "superion/vision/kcf.h"
@@ -38,8 +39,13 @@ class ScaleFilter {
   // last estimate at the same centre, scale and angle, or within half a step of it along the axis
   // with refine_peak, its sample is reused).
   void learn(const cv::Mat& frame, const cv::Point2d& centre, double scale, double angle = 0.0);
-  // A value along the axis within the range estimate() keeps to (set by init).
-  [[nodiscard]] double clamp(double value) const { return std::clamp(value, min_scale_, max_scale_); }
+  // A value along the axis within the range estimate() keeps to (set by init). A rotation over the
+  // full range (max_angle 180 degrees) wraps to (-pi, pi] instead, so that a target turning over
+  // (a motorbike looping, a vehicle turning on the spot) goes on being followed.
+  [[nodiscard]] double clamp(double value) const {
+    if (axis_ == Axis::rotation && max_scale_ >= CV_PI - 1e-9) return std::remainder(value, 2.0 * CV_PI);
+    return std::clamp(value, min_scale_, max_scale_);
+  }
 
  private:
   // The S scale samples' features, one column each (d x S, CV_32F), weighted by a Hann window over

@@ -52,14 +52,13 @@ struct ScaleFilterConfig {
 // Every sample of the tracker (translation, scale, colour) is then taken in the turned target's
 // axes, and the tracker reports the turned box (Tracker::oriented()): the servo sees the corners
 // turn, and the upright box is their bounding box. A camera looking down from a vehicle that yaws
-// sees exactly this. Off by default: on upright scenes (the development sequences) it costs
-// accuracy, less with small turns taken in part (small_turn_deg; docs/vision.md, "The rotation
-// filter").
+// sees exactly this. Off by default for the trackers alone; on in DAT (dat_tracker_options(), with
+// small turns taken in part; docs/vision.md, "The rotation filter on in DAT").
 struct RotationFilterConfig {
   bool enabled = false;
   int number_of_angles = 17;     // odd, [3, 65]
   double step_deg = 2.0;         // (0, 10]
-  double max_angle_deg = 180.0;  // the angle is kept within +-this, (0, 180]
+  double max_angle_deg = 180.0;  // the angle is kept within +-this, (0, 180]; at 180 it wraps (a full turn)
   double sigma_factor = 0.25;    // label std = sigma_factor * sqrt(number_of_angles) steps, (0, 10]
   double lambda = 0.01;          // (0, 1]
   double learning_rate = 0.025;  // (0, 1]
@@ -72,8 +71,8 @@ struct RotationFilterConfig {
   // twice small_turn and a^3 / small_turn^2 near 0. The filter itself goes on estimating a from its
   // own samples, so a real turn builds up and comes through; the few degrees that the estimate
   // wanders on a deforming upright target turn nothing. 0 takes every turn as estimated, as a
-  // servo holding its heading needs (the engine); the evaluator's "+rot" trackers take 15, scored
-  // against upright boxes (docs/vision.md, "The rotation filter"). Degrees, [0, 90].
+  // servo holding its heading needs (the engine's configurations); DAT takes 15
+  // (dat_tracker_options(); docs/vision.md, "The rotation filter on in DAT"). Degrees, [0, 90].
   double small_turn_deg = 0.0;
 
   void validate(std::string_view prefix = "rotation") const;
