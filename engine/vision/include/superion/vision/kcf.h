@@ -51,9 +51,10 @@ struct ScaleFilterConfig {
 // current scale; fHOG only) instead of scales, run after the scale, its peak refined below a step.
 // Every sample of the tracker (translation, scale, colour) is then taken in the turned target's
 // axes, and the tracker reports the turned box (Tracker::oriented()): the servo sees the corners
-// turn, and the upright box is their bounding box. A camera looking down from a vehicle that yaws
-// sees exactly this. Off by default for the trackers alone; on in DAT (dat_tracker_options(), with
-// small turns taken in part; docs/vision.md, "The rotation filter on in DAT").
+// turn, and the upright box is that of the ellipse inscribed in them. A camera looking down from a
+// vehicle that yaws sees exactly this. Off by default for the trackers alone; on in DAT
+// (dat_tracker_options(), with small turns taken in part; docs/vision.md, "The rotation filter on
+// in DAT").
 struct RotationFilterConfig {
   bool enabled = false;
   int number_of_angles = 17;     // odd, [3, 65]
