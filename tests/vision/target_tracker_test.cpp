@@ -156,6 +156,30 @@ TEST(Dat, WithTheRotationFilterTheCornersTurnWithTheTarget) {
   }
 }
 
+// The same barred target turning on past half a turn (1.5 degrees a frame for 130 frames, to 195):
+// the angle wraps, so every frame is tracked and the corners follow. (With the angle bounded at
+// 180 degrees they ended 15 degrees behind.) The PHOG is taken from the target seen upright all
+// the way, also where the turned box's sides are parallel to an upright box's again.
+TEST(Dat, ATargetTurningOverIsTrackedThroughHalfATurn) {
+  const cv::Mat background = testing::textured_image({480, 360}, 53);
+  cv::Mat target = testing::textured_image({120, 90}, 54, 40);
+  for (int y = 6; y < 90; y += 14) cv::rectangle(target, cv::Rect{4, y, 112, 6}, cv::Scalar(30, 40, 200), cv::FILLED);
+  cv::rectangle(target, cv::Rect{4, 4, 30, 30}, cv::Scalar(20, 200, 20), cv::FILLED);  // not symmetric under a half turn
+  const double step = 1.5 * CV_PI / 180.0;
+  const cv::Point2d centre{240.0, 180.0};
+  const auto frame = [&](int k) { return testing::paste_turned(background, target, centre, k * step); };
+  TargetTrackerConfig config = config_with("kcf");
+  config.trackers.kcf.rotation.small_turn_deg = 0.0;
+  config.redetect_interval_frames = 0;
+  TargetTracker dat(config);
+  ASSERT_TRUE(dat.start(frame(0), {180.0, 135.0, 120.0, 90.0}).is_ok());
+  for (int k = 1; k <= 130; ++k) {
+    const TrackFrame r = dat.process(frame(k));
+    ASSERT_EQ(r.mode, TrackMode::track) << k << ": " << r.note;
+    EXPECT_LT(mean_corner_distance(r.corners, box_corners(OrientedBox{centre, {120.0, 90.0}, k * step})), 12.0) << k;  // 9.2 px at most
+  }
+}
+
 // A thin target going away (Crossing's pedestrian in a frame of half size: 8.5 px wide at first,
 // 7 px later) and turning slowly. With the rotation filter its PHOG is taken from the target seen
 // upright, which must work below 8 px a side as the upright box's does. (It did not: to_gray8

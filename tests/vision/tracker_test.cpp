@@ -401,8 +401,8 @@ TEST(Kcf, TheRotationFilterFollowsATargetTurningInThePlane) {
     }
     if (rotation) {
       EXPECT_NEAR(kcf->oriented()->angle, kFrames * step, 3.0 * CV_PI / 180.0);
-      EXPECT_LT(last_corner, 3.0);  // 0.8 px in both
-      EXPECT_LT(worst_corner, small_turn_deg > 0.0 ? 10.0 : 6.0);  // measured 6.1 and 0.8 px
+      EXPECT_LT(last_corner, 3.0);  // 0.8-0.9 px in both
+      EXPECT_LT(worst_corner, small_turn_deg > 0.0 ? 10.0 : 6.0);  // measured 6.1 and 0.9 px
     } else {
       EXPECT_GT(last_corner, 15.0);  // an upright box's corners are far from a target turned 60 degrees
     }

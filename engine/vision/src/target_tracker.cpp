@@ -356,10 +356,11 @@ TrackFrame TargetTracker::step(const cv::Mat& frame, TrackFrame result) {
 
 Result<double> TargetTracker::phog_distance(const cv::Mat& frame, const cv::Rect2d& box,
                                             const std::optional<OrientedBox>& turned) const {
-  // A turn that moves the box's corners by less than half a pixel is upright here: the PHOG of the
-  // box itself, as without the rotation filter, rather than of a resampled patch.
+  // A turn that moves the box's corners by less than half a pixel (the chord of the turn at the
+  // half-diagonal, which a half turn does not bring back to 0) is upright here: the PHOG of the box
+  // itself, as without the rotation filter, rather than of a resampled patch.
   const bool upright =
-      !turned || 0.5 * std::hypot(turned->size.width, turned->size.height) * std::abs(std::sin(turned->angle)) < 0.5;
+      !turned || std::hypot(turned->size.width, turned->size.height) * std::abs(std::sin(0.5 * turned->angle)) < 0.5;
   const int levels = phog_levels_for(upright ? box : cv::Rect2d{{0.0, 0.0}, turned->size});
   PhogConfig phog_config = config_.model.phog;
   phog_config.levels = levels;
