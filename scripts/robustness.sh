@@ -16,9 +16,10 @@
 #   TRACKERS    comma-separated (default dat)
 #   CONDITIONS  space-separated copies (default
 #               "none noise blur dark jpeg half gray occlude reverse fast edge zoom reverse,zoom";
-#               none: the plain one; a comma chains kinds; `rotate`, the turning view, is not in
-#               the default so that the measure stays comparable with earlier sessions'; it
-#               judges the rotation filter, e.g. TRACKERS=dat,dat+upright CONDITIONS=rotate)
+#               none: the plain one; a comma chains kinds; `rotate`, the turning view, and
+#               `spin`, a full turn about the target, are not in the default so that the measure
+#               stays comparable with earlier sessions'; they judge the rotation filter, e.g.
+#               TRACKERS=dat,dat+upright CONDITIONS="rotate spin")
 #   JOBS        evaluator processes at once (default 1; AUCs do not depend on it, fps do)
 # Prints one line per sequence, copy and tracker, then each tracker's mean per sequence and over
 # both. Needs jq.

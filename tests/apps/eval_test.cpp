@@ -144,8 +144,8 @@ TEST(EvalDegrade, EveryKindKeepsTheFrameUsableAndTheTruthUnchanged) {
   for (const std::string& kind : degrade_names()) {
     Result<Degradation> d = Degradation::parse(kind);
     ASSERT_TRUE(d.is_ok()) << kind;
-    // Fitted to a sequence (EvalDegrade.EdgeCuts..., ZoomEnlarges..., RotateTurns...).
-    if (kind == "edge" || kind == "zoom" || kind == "rotate") continue;
+    // Fitted to a sequence (EvalDegrade.EdgeCuts..., ZoomEnlarges..., RotateTurns..., SpinTurns...).
+    if (kind == "edge" || kind == "zoom" || kind == "rotate" || kind == "spin") continue;
     EXPECT_EQ(d.value().spec(), kind);
     const cv::Mat out = d.value().apply(frame, 7, target, 20);  // a run's 21st frame: an occluded one
     EXPECT_EQ(out.type(), frame.type()) << kind;
@@ -361,6 +361,43 @@ TEST(EvalDegrade, RotateTurnsTheViewSteadilyAndMarksTheTurnedTargetsBoundingBox)
   EXPECT_LE(end.y + 0.5 * end.height, 120.0);
   EXPECT_GT(end.y + 0.5 * end.height, 100.0 + 1.0);  // turned a little, clockwise: the right end goes down
   EXPECT_FALSE(rotate.fit(Truth{std::nullopt}, size).is_ok());
+}
+
+TEST(EvalDegrade, SpinTurnsTheTargetAFullTurnWhereItIs) {
+  const cv::Size size{200, 200};
+  // A 40 x 10 target moving right; frame 4 has no box (the target absent).
+  Truth truth;
+  for (int k = 0; k < 9; ++k) truth.push_back(cv::Rect2d{40.0 + 10 * k, 95, 40, 10});
+  truth[4] = std::nullopt;
+  Degradation spin = Degradation::parse("spin").value();
+  EXPECT_THROW((void)spin.box(truth[0], size, 0), std::logic_error);
+  ASSERT_TRUE(spin.fit(truth, size).is_ok());
+  EXPECT_EQ(spin.size(size), size);
+  EXPECT_EQ(*spin.box(truth[0], size, 0), *truth[0]);
+  // Played frame k of 9 is turned by 45 k degrees about its own box's centre: the box stays
+  // centred where it was, and its bounding box is that of the turned 40 x 10 box.
+  for (std::size_t k : {1u, 2u, 6u, 8u}) {
+    SCOPED_TRACE(k);
+    const cv::Rect2d b = *spin.box(truth[k], size, k);
+    EXPECT_NEAR(b.x + 0.5 * b.width, truth[k]->x + 20.0, 1e-6);
+    EXPECT_NEAR(b.y + 0.5 * b.height, 100.0, 1e-6);
+    const double a = CV_PI / 4.0 * double(k);
+    EXPECT_NEAR(b.width, 40.0 * std::abs(std::cos(a)) + 10.0 * std::abs(std::sin(a)), 1e-6);
+    EXPECT_NEAR(b.height, 40.0 * std::abs(std::sin(a)) + 10.0 * std::abs(std::cos(a)), 1e-6);
+  }
+  // A full turn at the last frame: the box as it was.
+  const cv::Rect2d last = *spin.box(truth[8], size, 8);
+  EXPECT_NEAR(last.width, 40.0, 1e-6);
+  EXPECT_NEAR(last.height, 10.0, 1e-6);
+  expect_pixels_follow_the_truth(spin, size, *truth[2], 2, *spin.box(truth[2], size, 2));  // upright at 90 degrees
+  // The frame without a box turns about the last centre seen (frame 3's): a bright mark there
+  // stays there.
+  cv::Mat marked(size, CV_8UC3, cv::Scalar::all(0));
+  marked(cv::Rect(87, 97, 6, 6)).setTo(cv::Scalar::all(255));  // frame 3's centre, (90, 100)
+  const cv::Rect kept = bright_box(spin.apply(marked, 4));
+  EXPECT_NEAR(kept.x + 0.5 * kept.width, 90.0, 1.0);
+  EXPECT_NEAR(kept.y + 0.5 * kept.height, 100.0, 1.0);
+  EXPECT_FALSE(spin.fit(Truth{std::nullopt}, size).is_ok());
 }
 
 TEST(EvalDegrade, ReverseAndFastReorderTheFramesInTheOrderOfTheChain) {

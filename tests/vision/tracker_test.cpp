@@ -506,6 +506,61 @@ TEST(Kcf, SmallTurnsAreTakenOnlyInPart) {
   }
 }
 
+// A turn of 3 degrees a frame for half a turn, with DAT's small turns taken in part: the 1-D
+// correlation over the turns finds only part of each frame's turn, so without the turn prediction
+// the angle falls behind beyond the turns sampled and the target is lost from the turned samples
+// (measured: 146 degrees behind at the end, the centre 34 px off); with it the angle stays with
+// the target (0.1 degrees behind, the centre within 0.3 px).
+TEST(Kcf, AFastTurnIsFollowedByPredictingIt) {
+  const cv::Mat background = testing::textured_image({480, 360}, 54);
+  const cv::Mat patch = testing::textured_image({90, 54}, 55, 60);
+  const double deg = CV_PI / 180.0;
+  const double step = 3.0 * deg;
+  const auto centre = [](int k) { return cv::Point2d{200.0 + 1.5 * k, 170.0 + 0.5 * k}; };
+  const auto frame = [&](int k) { return testing::paste_turned(background, patch, centre(k), k * step); };
+  for (const double prediction : {1.0, 0.0}) {
+    SCOPED_TRACE(prediction);
+    KcfConfig config = bacf_config();
+    config.rotation.enabled = true;
+    config.rotation.small_turn_deg = 15.0;
+    config.rotation.prediction = prediction;
+    std::unique_ptr<Tracker> kcf = make_kcf_tracker(config);
+    ASSERT_TRUE(kcf->init(frame(0), {155.0, 143.0, 90.0, 54.0}).is_ok());
+    constexpr int kFrames = 60;  // 180 degrees
+    for (int k = 1; k <= kFrames; ++k) ASSERT_TRUE(kcf->update(frame(k)).is_ok()) << k;
+    const double behind = std::abs(std::remainder(kFrames * step - kcf->oriented()->angle, 2.0 * CV_PI));
+    if (prediction > 0.0) {
+      EXPECT_LT(behind, 5.0 * deg);
+      EXPECT_LT(cv::norm(kcf->oriented()->centre - centre(kFrames)), 3.0);
+    } else {
+      EXPECT_GT(behind, 90.0 * deg);
+      EXPECT_GT(cv::norm(kcf->oriented()->centre - centre(kFrames)), 20.0);
+    }
+  }
+}
+
+// The turn prediction feeds the filter's own estimate back: it must not set a still target
+// turning. A target that does not turn, under fresh sensor noise on every frame, keeps its angle.
+TEST(Kcf, TheTurnPredictionLeavesAStillTargetUpright) {
+  const cv::Mat background = testing::textured_image({480, 360}, 56);
+  const cv::Mat patch = testing::textured_image({90, 54}, 57, 60);
+  const cv::Mat scene = testing::paste(background, patch, {195, 153});
+  KcfConfig config = bacf_config();
+  config.rotation.enabled = true;
+  std::unique_ptr<Tracker> kcf = make_kcf_tracker(config);
+  ASSERT_TRUE(kcf->init(scene, {195.0, 153.0, 90.0, 54.0}).is_ok());
+  cv::RNG rng(58);
+  double widest = 0.0;
+  for (int k = 1; k <= 60; ++k) {
+    cv::Mat noise(scene.size(), CV_16SC3), noisy;
+    rng.fill(noise, cv::RNG::NORMAL, 0.0, 12.0);
+    cv::add(scene, noise, noisy, cv::noArray(), CV_8UC3);
+    ASSERT_TRUE(kcf->update(noisy).is_ok()) << k;
+    widest = std::max(widest, std::abs(kcf->oriented()->angle));
+  }
+  EXPECT_LT(widest, 1.0 * CV_PI / 180.0);
+}
+
 // A frame without features (a uniform one: the camera covered, a flash) gives the rotation
 // filter (fHOG only) a flat response: the box keeps its turn instead of jumping to the end of the
 // turns sampled. (The scale filter's samples also have the cells' colour, never all flat.)

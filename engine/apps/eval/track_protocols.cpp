@@ -42,7 +42,7 @@ cv::Rect2d perturb(const cv::Rect2d& box, const SrePerturbation& p) {
 }
 
 std::vector<std::string> degrade_names() {
-  return {"noise", "blur", "dark", "jpeg", "half", "double", "gray", "occlude", "reverse", "fast", "edge", "zoom", "rotate"};
+  return {"noise", "blur", "dark", "jpeg", "half", "double", "gray", "occlude", "reverse", "fast", "edge", "zoom", "rotate", "spin"};
 }
 
 bool reorders_frames(std::string_view kind) { return kind == "reverse" || kind == "fast"; }
@@ -80,6 +80,11 @@ cv::Size resized_size(std::string_view kind, const cv::Size& s) {
 }
 
 bool resizes(std::string_view kind) { return kind == "half" || kind == "double"; }
+
+bool turns_view(std::string_view kind) { return kind == "rotate" || kind == "spin"; }
+
+// The centre of `b` (edge coordinates) in pixel-centre coordinates.
+cv::Point2d centre_of(const cv::Rect2d& b) { return {b.x + 0.5 * b.width - 0.5, b.y + 0.5 * b.height - 0.5}; }
 
 // `box` in a frame of size `from` resized to `to`.
 cv::Rect2d resized_box(const cv::Rect2d& box, const cv::Size& from, const cv::Size& to) {
@@ -146,6 +151,13 @@ cv::Matx23d turn_map(const cv::Point2d& about, double end, std::size_t frames, s
   const double a = frames > 1 ? end * double(std::min(index, frames - 1)) / double(frames - 1) : 0.0;
   const double c = std::cos(a), s = std::sin(a);
   return {c, -s, about.x - c * about.x + s * about.y, s, c, about.y - s * about.x - c * about.y};
+}
+
+// The turn of played frame `index` for `t`: about its fixed point, or (spin) about that frame's
+// point.
+cv::Matx23d turn_map(const Degradation::Turn& t, std::size_t index) {
+  const cv::Point2d about = t.centres.empty() ? t.about : t.centres[std::min(index, t.centres.size() - 1)];
+  return turn_map(about, t.end, t.frames, index);
 }
 
 // The upright bounding box of `b` (edge coordinates) turned by `m` (pixel-centre coordinates).
@@ -254,9 +266,8 @@ cv::Mat Degradation::apply(const cv::Mat& frame, std::size_t index, const std::o
       const cv::Matx23d to_frame(1.0 / s, 0.0, -(c.origin.x + 0.5 * (s - 1.0)) / s, 0.0, 1.0 / s,
                                  -(c.origin.y + 0.5 * (s - 1.0)) / s);
       cv::warpAffine(out, next, to_frame, out.size(), cv::INTER_LINEAR, cv::BORDER_REPLICATE);
-    } else if (kind == "rotate") {
-      const Turn& t = turn(turns++);
-      const cv::Matx23d m = turn_map(t.about, t.end, t.frames, index);
+    } else if (turns_view(kind)) {
+      const cv::Matx23d m = turn_map(turn(turns++), index);
       if (box) box = turned(*box, m);
       cv::warpAffine(out, next, m, out.size(), cv::INTER_LINEAR, cv::BORDER_REPLICATE);
     } else if (kind == "gray") {
@@ -304,12 +315,12 @@ Status Degradation::fit(const Truth& played, const cv::Size& original) {
   zooms_.clear();
   turns_.clear();
   const bool needs_fit = std::any_of(kinds_.begin(), kinds_.end(), [](const std::string& k) {
-    return k == "edge" || k == "zoom" || k == "rotate";
+    return k == "edge" || k == "zoom" || turns_view(k);
   });
   if (!needs_fit) return Status::ok();
   std::size_t start = 0;
   while (start < played.size() && !played[start]) ++start;
-  if (start >= played.size()) return Status::error("edge, zoom, rotate: no ground-truth box to fit to");
+  if (start >= played.size()) return Status::error("edge, zoom, rotate, spin: no ground-truth box to fit to");
   // Walk the chain with the truth in each step's coordinates.
   Truth boxes = played;
   cv::Size s = original;
@@ -346,7 +357,7 @@ Status Degradation::fit(const Truth& played, const cv::Size& original) {
       zooms_.push_back(z);
     } else if (kind == "rotate") {
       // About the middle of the centres, in pixel-centre coordinates.
-      Turn t{middle_of_centres(boxes, s) - cv::Point2d{0.5, 0.5}, 10.0 * CV_PI / 180.0, boxes.size()};
+      Turn t{middle_of_centres(boxes, s) - cv::Point2d{0.5, 0.5}, 10.0 * CV_PI / 180.0, boxes.size(), {}};
       const cv::Rect2d view{0.0, 0.0, double(s.width), double(s.height)};
       for (int degrees = 90; degrees > 10; --degrees) {  // the largest turn that keeps every target in view
         bool in_view = true;
@@ -363,6 +374,20 @@ Status Degradation::fit(const Truth& played, const cv::Size& original) {
       }
       for (std::size_t k = 0; k < boxes.size(); ++k) {
         if (boxes[k]) boxes[k] = turned(*boxes[k], turn_map(t.about, t.end, t.frames, k));
+      }
+      turns_.push_back(t);
+    } else if (kind == "spin") {
+      // A full turn about the target: each frame's point is its box's centre, the last one seen
+      // for a frame without a box (the first box's before it).
+      Turn t{{}, 2.0 * CV_PI, boxes.size(), {}};
+      cv::Point2d about = centre_of(*boxes[start]);
+      t.centres.resize(boxes.size());
+      for (std::size_t k = 0; k < boxes.size(); ++k) {
+        if (boxes[k]) about = centre_of(*boxes[k]);
+        t.centres[k] = about;
+      }
+      for (std::size_t k = 0; k < boxes.size(); ++k) {
+        if (boxes[k]) boxes[k] = turned(*boxes[k], turn_map(t, k));
       }
       turns_.push_back(t);
     }
@@ -405,9 +430,8 @@ std::optional<cv::Rect2d> Degradation::box(const std::optional<cv::Rect2d>& box,
       const Zoom& z = zoom(zooms++);
       b = in_window(zoomed(*b, zoom_crop(z.about, z.end, z.frames, index, s)), cv::Rect({0, 0}, s));
       if (!b) return std::nullopt;
-    } else if (kind == "rotate") {
-      const Turn& t = turn(turns++);
-      b = in_window(turned(*b, turn_map(t.about, t.end, t.frames, index)), cv::Rect({0, 0}, s));
+    } else if (turns_view(kind)) {
+      b = in_window(turned(*b, turn_map(turn(turns++), index)), cv::Rect({0, 0}, s));
       if (!b) return std::nullopt;
     }
   }

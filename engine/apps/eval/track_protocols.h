@@ -15,7 +15,7 @@
 //        reaches the view's edge and half of it leaves the view (OTB's out-of-view); "zoom" zooms
 //        in steadily over the sequence, so that the target grows up to twice its size (OTB's scale
 //        variation); "rotate" turns the view steadily, up to 90 degrees (OTB's in-plane rotation;
-//        a down-looking camera on a yawing vehicle).
+//        a down-looking camera on a yawing vehicle); "spin" turns it a full turn about the target.
 #include <opencv2/core.hpp>
 
 #include <cstddef>
@@ -69,6 +69,9 @@ class Degradation {
   //   border is replicated); the truth is the upright bounding box of the turned box, as OTB marks
   //   a turned target. a_end is the largest of 90, 89, ..., 10 degrees that keeps every box's
   //   centre in view and at least half of its bounding box; 10 when none does.
+  // - spin: as rotate, but a full turn (a_end = 360 degrees) about each frame's own point, the
+  //   centre of its truth box (of the last box before it, for a frame without one): the target
+  //   stays where it is and turns over, as a rolling target does (OTB's MotorRolling kind).
   // An error when `played` has no box.
   Status fit(const Truth& played, const cv::Size& original);
   [[nodiscard]] std::string spec() const;  // "noise,half"; "" when empty
@@ -88,16 +91,19 @@ class Degradation {
   // original): 0, 1, ..., count-1 unless the chain has "reverse" or "fast", applied left to right.
   [[nodiscard]] std::vector<std::size_t> order(std::size_t count) const;
 
+  // A fitted rotate or spin.
+  struct Turn {
+    cv::Point2d about;  // the fixed point (pixel-centre coordinates of the frame the turn sees)
+    double end = 0.0;   // a_end, radians
+    std::size_t frames = 1;
+    std::vector<cv::Point2d> centres;  // spin: each played frame's own fixed point
+  };
+
  private:
   std::vector<std::string> kinds_;
   struct Zoom {
     cv::Point2d about;   // the fixed point, in the coordinates the zoom sees
     double end = 1.0;    // s_end
-    std::size_t frames = 1;
-  };
-  struct Turn {
-    cv::Point2d about;  // the fixed point (pixel-centre coordinates of the frame the turn sees)
-    double end = 0.0;   // a_end, radians
     std::size_t frames = 1;
   };
   std::vector<cv::Rect> windows_;  // of each "edge", in chain order (fit())
@@ -119,7 +125,7 @@ class Degradation {
 // chose, the ground truth shifted into it and cut to it); zoom (a steady zoom into the frame, up to
 // 2x at the last frame, the target kept in view; the ground truth scaled with it); rotate (a steady
 // turn of the view, up to 90 degrees at the last frame; the ground truth the turned box's upright
-// bounding box).
+// bounding box); spin (a steady full turn of the view about the target).
 std::vector<std::string> degrade_names();
 // Whether `kind` reorders the frames (reverse, fast) rather than changing each one.
 bool reorders_frames(std::string_view kind);

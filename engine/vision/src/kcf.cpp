@@ -84,6 +84,7 @@ class Kcf final : public Tracker {
     scale_ = 1.0;
     angle_ = box.angle;
     velocity_ = {0.0, 0.0};
+    turn_velocity_ = 0.0;
     // Template: the padded window, shrunk so that sqrt(area) <= template_size_px or enlarged so
     // that sqrt(area) >= min_template_size_px (between the two it is worked on at its own
     // resolution, so the cost follows the target's size), in cells rounded up to sizes the DFT is
@@ -129,6 +130,7 @@ class Kcf final : public Tracker {
     held_scale_ = scale_;
     held_angle_ = angle_;
     held_velocity_ = velocity_;
+    held_turn_velocity_ = turn_velocity_;
     held_log_factors_ = log_factors_;
     const Sample z = features(frame, clamp_to(frame, centre_ + config_.motion_prediction * velocity_));
     cv::Mat response;
@@ -177,7 +179,13 @@ class Kcf final : public Tracker {
       if (config_.color_scale.enabled && config_.color_histogram.enabled && !histogram_.empty()) rescue_scale(z);
     }
     // 3. The in-plane rotation at the new position and scale.
-    if (config_.rotation.enabled) angle_ = rotation_filter_.estimate(frame, centre_, scale_, angle_);
+    if (config_.rotation.enabled) {
+      const RotationFilterConfig& r = config_.rotation;
+      // About the predicted turn (RotationFilterConfig::prediction); the translation and scale
+      // samples keep the last angle (predicting theirs too cost 0.002 of the thirteen-copy measure).
+      angle_ = rotation_filter_.estimate(frame, centre_, scale_, rotation_filter_.clamp(angle_ + r.prediction * turn_velocity_));
+      turn_velocity_ += r.velocity_rate * (std::remainder(angle_ - held_angle_, 2.0 * CV_PI) - turn_velocity_);
+    }
 
     TrackerUpdate result;
     result.box = box();
@@ -203,6 +211,7 @@ class Kcf final : public Tracker {
     scale_ = held_scale_;
     angle_ = held_angle_;
     velocity_ = held_velocity_;
+    turn_velocity_ = held_turn_velocity_;
     log_factors_ = held_log_factors_;  // the colour scale rescue's history without the frame
     return box();
   }
@@ -220,6 +229,7 @@ class Kcf final : public Tracker {
     const double factor = std::sqrt(to.area() / ellipse_bounding_size(target_size_, taken_turn()).area());
     scale_ = config_.scale.enabled ? scale_filter_.clamp(factor) : scale_;
     velocity_ = {};
+    turn_velocity_ = 0.0;
     return box();
   }
   // The turn the tracker samples and reports: the rotation filter's estimate angle_, small turns
@@ -275,6 +285,7 @@ class Kcf final : public Tracker {
     log_factors_.clear();
     learn_frame_.release();
     velocity_ = {0.0, 0.0};
+    turn_velocity_ = 0.0;
     angle_ = 0.0;
   }
 
@@ -378,8 +389,9 @@ class Kcf final : public Tracker {
   double scale_ = 1.0;
   double angle_ = 0.0;      // radians, clockwise on screen: the rotation filter's estimate (taken_turn())
   cv::Point2d velocity_;    // frame px per frame, smoothed (motion_prediction)
+  double turn_velocity_ = 0.0;  // radians per frame, smoothed (RotationFilterConfig::prediction)
   cv::Point2d held_centre_, held_velocity_;  // before the last estimate (hold)
-  double held_scale_ = 1.0, held_angle_ = 0.0;
+  double held_scale_ = 1.0, held_angle_ = 0.0, held_turn_velocity_ = 0.0;
   cv::Size cells_, patch_size_;
   cv::Size2d window_size_;  // frame px at scale 1
   cv::Mat cosine_window_, labels_spectrum_, alpha_spectrum_;
@@ -460,6 +472,8 @@ void RotationFilterConfig::validate(std::string_view prefix) const {
   detail::require_above(prefix, "learning_rate", learning_rate, 0.0, 1.0);
   detail::require_in_range(prefix, "anchor_weight", anchor_weight, 0.0, 1.0);
   detail::require_in_range(prefix, "small_turn_deg", small_turn_deg, 0.0, 90.0);
+  detail::require_in_range(prefix, "prediction", prediction, 0.0, 1.0);
+  detail::require_above(prefix, "velocity_rate", velocity_rate, 0.0, 1.0);
 }
 
 void ColorScaleConfig::validate(std::string_view prefix) const {

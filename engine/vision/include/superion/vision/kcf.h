@@ -75,6 +75,14 @@ struct RotationFilterConfig {
   // servo holding its heading needs (the engine's configurations); DAT takes 15
   // (dat_tracker_options(); docs/vision.md, "The rotation filter on in DAT"). Degrees, [0, 90].
   double small_turn_deg = 0.0;
+  // Constant turn-rate prediction, as motion_prediction is for the position: the filter samples a
+  // new frame about the last angle plus prediction x the turn per frame (each frame's turn averaged
+  // with rate velocity_rate). Its 1-D correlation finds only part of a turn between two frames
+  // when the target's features change little with the angle (a thin or plain target), and a turn of
+  // 2-3 degrees a frame was then not followed at all (docs/vision.md, "A turn predicted"); with the
+  // prediction it has only the change of the turn rate to find. 0: off. [0, 1]
+  double prediction = 1.0;
+  double velocity_rate = 0.1;  // (0, 1]
 
   void validate(std::string_view prefix = "rotation") const;
 };
