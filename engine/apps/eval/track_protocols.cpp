@@ -379,6 +379,7 @@ Status Degradation::fit(const Truth& played, const cv::Size& original) {
     } else if (kind == "spin") {
       // A full turn about the target: each frame's point is its box's centre, the last one seen
       // for a frame without a box (the first box's before it).
+      if (!boxes[start]) return Status::error("spin: the first box is out of view");
       Turn t{{}, 2.0 * CV_PI, boxes.size(), {}};
       cv::Point2d about = centre_of(*boxes[start]);
       t.centres.resize(boxes.size());
