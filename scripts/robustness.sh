@@ -16,10 +16,11 @@
 #   TRACKERS    comma-separated (default dat)
 #   CONDITIONS  space-separated copies (default
 #               "none noise blur dark jpeg half gray occlude reverse fast edge zoom reverse,zoom";
-#               none: the plain one; a comma chains kinds; `rotate`, the turning view, and
-#               `spin`, a full turn about the target, are not in the default so that the measure
-#               stays comparable with earlier sessions'; they judge the rotation filter, e.g.
-#               TRACKERS=dat,dat+upright CONDITIONS="rotate spin")
+#               none: the plain one; a comma chains kinds; `rotate`, the turning view, `spin`,
+#               a full turn about the target, and `roll`, that turn within the middle third, are
+#               not in the default so that the measure stays comparable with earlier sessions';
+#               they judge the rotation filter, e.g.
+#               TRACKERS=dat,dat+upright CONDITIONS="rotate spin roll")
 #   JOBS        evaluator processes at once (default 1; AUCs do not depend on it, fps do)
 # Prints one line per sequence, copy and tracker, then each tracker's mean per sequence and over
 # both. Needs jq.

@@ -18,6 +18,7 @@
 #include "superion/vision/detector.h"
 #include "superion/vision/homography.h"
 #include "superion/vision/correlation.h"
+#include "superion/vision/fhog.h"
 #include "superion/vision/phog.h"
 #include "superion/vision/target_tracker.h"
 #include "superion/vision/tracker_factory.h"
@@ -92,19 +93,31 @@ struct TrackingStream {
   std::vector<cv::Mat> frames;
 };
 
-const TrackingStream& tracking_stream() {
-  static const TrackingStream s;
-  return s;
-}
+// A 352x288 stream with a small, tall target (20x56, Crossing's pedestrian is about 17x50): the
+// case where DAT's fps ratio to CSRT is smallest, since both trackers' costs shrink with the target
+// but DAT's scale and rotation samples keep a floor of 512 px each.
+struct SmallTargetStream {
+  SmallTargetStream() {
+    const cv::Mat background = testing::textured_image({352, 288}, 63);
+    const cv::Mat target = testing::textured_image({20, 56}, 64, 12);
+    for (int k = 0; k < 40; ++k) {
+      const int step = k < 20 ? k : 40 - k;
+      frames.push_back(testing::paste(background, target, {120 + 2 * step, 100 + step}));
+    }
+  }
+  static cv::Rect2d first_box() { return {120, 100, 20, 56}; }
+  std::vector<cv::Mat> frames;
+};
 
 // rotation: our KCF's rotation filter on (kcf, bacf).
+template <typename Stream>
 void BM_TrackerStep(benchmark::State& state, const std::string& name, bool rotation) {
-  const TrackingStream& s = tracking_stream();
+  static const Stream s;
   TrackerOptions options;
   options.kcf.rotation.enabled = rotation;
   options.bacf.rotation.enabled = rotation;
   std::unique_ptr<Tracker> tracker = make_tracker(name, options).value();
-  if (!tracker->init(s.frames[0], TrackingStream::first_box())) {
+  if (!tracker->init(s.frames[0], Stream::first_box())) {
     state.SkipWithError("init");
     return;
   }
@@ -115,12 +128,13 @@ void BM_TrackerStep(benchmark::State& state, const std::string& name, bool rotat
   }
 }
 
+template <typename Stream>
 void BM_DatStep(benchmark::State& state, const std::string& tracker) {
-  const TrackingStream& s = tracking_stream();
+  static const Stream s;
   TargetTrackerConfig config;
   config.tracker = tracker;
   TargetTracker dat(config);
-  if (!dat.start(s.frames[0], TrackingStream::first_box())) {
+  if (!dat.start(s.frames[0], Stream::first_box())) {
     state.SkipWithError("start");
     return;
   }
@@ -136,15 +150,21 @@ void BM_DatStep(benchmark::State& state, const std::string& tracker) {
 
 void register_tracking_benchmarks() {
   for (const std::string& name : tracker_names()) {
-    benchmark::RegisterBenchmark(("BM_TrackerStep640x360/" + name).c_str(), BM_TrackerStep, name, false)
+    benchmark::RegisterBenchmark(("BM_TrackerStep640x360/" + name).c_str(), BM_TrackerStep<TrackingStream>, name, false)
         ->Unit(benchmark::kMillisecond);
     if (name == "kcf" || name == "bacf") {
-      benchmark::RegisterBenchmark(("BM_TrackerStep640x360/" + name + "+rot").c_str(), BM_TrackerStep, name, true)
+      benchmark::RegisterBenchmark(("BM_TrackerStep640x360/" + name + "+rot").c_str(), BM_TrackerStep<TrackingStream>, name, true)
           ->Unit(benchmark::kMillisecond);
     }
-    benchmark::RegisterBenchmark(("BM_DatStep640x360/" + name).c_str(), BM_DatStep, name)
+    benchmark::RegisterBenchmark(("BM_DatStep640x360/" + name).c_str(), BM_DatStep<TrackingStream>, name)
         ->Unit(benchmark::kMillisecond);
   }
+  // DAT with its default tracker on the small target, and CSRT alone there (the evaluator's ratio).
+  benchmark::RegisterBenchmark("BM_DatStepSmall352x288/bacf", BM_DatStep<SmallTargetStream>, "bacf")
+      ->Unit(benchmark::kMillisecond);
+  benchmark::RegisterBenchmark("BM_TrackerStepSmall352x288/opencv-csrt", BM_TrackerStep<SmallTargetStream>,
+                               "opencv-csrt", false)
+      ->Unit(benchmark::kMillisecond);
 }
 
 void BM_Phog(benchmark::State& state) {
@@ -182,6 +202,21 @@ void BM_BackgroundAwareFilter(benchmark::State& state) {
 BENCHMARK(BM_BackgroundAwareFilter)->ArgName("learn")->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
 
 BENCHMARK(BM_Phog)->Arg(50)->Arg(100)->Arg(200)->Unit(benchmark::kMicrosecond);
+
+// fHOG of a grey patch (4 px cells): 12x40 is a scale sample of a small target (Crossing's
+// pedestrian at the scale filter's 512 px), 48x64 one of a large target (3072 px), 128x128 a
+// translation window.
+void BM_Fhog(benchmark::State& state) {
+  const cv::Size size{int(state.range(0)), int(state.range(1))};
+  cv::Mat patch;
+  cv::cvtColor(testing::textured_image(size, 73), patch, cv::COLOR_BGR2GRAY);
+  std::vector<cv::Mat> planes;
+  for (auto _ : state) {
+    compute_fhog(patch, 4, planes);
+    benchmark::DoNotOptimize(planes[0].data);
+  }
+}
+BENCHMARK(BM_Fhog)->Args({12, 40})->Args({48, 64})->Args({128, 128})->Unit(benchmark::kMicrosecond);
 
 void BM_FitHomography(benchmark::State& state) {
   // 300 correspondences, 60 % outliers.

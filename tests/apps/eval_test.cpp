@@ -144,8 +144,9 @@ TEST(EvalDegrade, EveryKindKeepsTheFrameUsableAndTheTruthUnchanged) {
   for (const std::string& kind : degrade_names()) {
     Result<Degradation> d = Degradation::parse(kind);
     ASSERT_TRUE(d.is_ok()) << kind;
-    // Fitted to a sequence (EvalDegrade.EdgeCuts..., ZoomEnlarges..., RotateTurns..., SpinTurns...).
-    if (kind == "edge" || kind == "zoom" || kind == "rotate" || kind == "spin") continue;
+    // Fitted to a sequence (EvalDegrade.EdgeCuts..., ZoomEnlarges..., RotateTurns..., SpinTurns...,
+    // RollTurns...).
+    if (kind == "edge" || kind == "zoom" || kind == "rotate" || kind == "spin" || kind == "roll") continue;
     EXPECT_EQ(d.value().spec(), kind);
     const cv::Mat out = d.value().apply(frame, 7, target, 20);  // a run's 21st frame: an occluded one
     EXPECT_EQ(out.type(), frame.type()) << kind;
@@ -398,6 +399,34 @@ TEST(EvalDegrade, SpinTurnsTheTargetAFullTurnWhereItIs) {
   EXPECT_NEAR(kept.x + 0.5 * kept.width, 90.0, 1.0);
   EXPECT_NEAR(kept.y + 0.5 * kept.height, 100.0, 1.0);
   EXPECT_FALSE(spin.fit(Truth{std::nullopt}, size).is_ok());
+}
+
+TEST(EvalDegrade, RollTurnsTheTargetAFullTurnWithinTheMiddleThird) {
+  const cv::Size size{200, 200};
+  // A still 40 x 10 target over 12 played frames: upright on frames 0-4, turning by 90 degrees a
+  // frame over frames 4-8 (n / 3 = 4 to 2 n / 3 = 8), upright again from frame 8 on.
+  const Truth truth(12, cv::Rect2d{80, 95, 40, 10});
+  Degradation roll = Degradation::parse("roll").value();
+  ASSERT_TRUE(roll.fit(truth, size).is_ok());
+  EXPECT_EQ(roll.spec(), "roll");
+  for (std::size_t k = 0; k < truth.size(); ++k) {
+    SCOPED_TRACE(k);
+    const cv::Rect2d b = *roll.box(truth[k], size, k);
+    EXPECT_NEAR(b.x + 0.5 * b.width, 100.0, 1e-6);
+    EXPECT_NEAR(b.y + 0.5 * b.height, 100.0, 1e-6);
+    const bool across = k == 5 || k == 7;  // 90 and 270 degrees
+    EXPECT_NEAR(b.width, across ? 10.0 : 40.0, 1e-6);
+    EXPECT_NEAR(b.height, across ? 40.0 : 10.0, 1e-6);
+  }
+  // Before the roll the frame is as it was; half-way (frame 6, 180 degrees) it is turned over
+  // about the target: a mark left of the target's centre shows right of it.
+  cv::Mat marked(size, CV_8UC3, cv::Scalar::all(0));
+  marked(cv::Rect(67, 97, 6, 6)).setTo(cv::Scalar::all(255));  // centred at (70, 100)
+  EXPECT_EQ(cv::norm(roll.apply(marked, 3), marked, cv::NORM_INF), 0.0);
+  const cv::Rect over = bright_box(roll.apply(marked, 6));
+  EXPECT_NEAR(over.x + 0.5 * over.width, 130.0, 1.0);
+  EXPECT_NEAR(over.y + 0.5 * over.height, 100.0, 1.0);
+  EXPECT_EQ(cv::norm(roll.apply(marked, 10), marked, cv::NORM_INF), 0.0);
 }
 
 TEST(EvalDegrade, ReverseAndFastReorderTheFramesInTheOrderOfTheChain) {

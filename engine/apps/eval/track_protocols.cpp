@@ -42,7 +42,8 @@ cv::Rect2d perturb(const cv::Rect2d& box, const SrePerturbation& p) {
 }
 
 std::vector<std::string> degrade_names() {
-  return {"noise", "blur", "dark", "jpeg", "half", "double", "gray", "occlude", "reverse", "fast", "edge", "zoom", "rotate", "spin"};
+  return {"noise", "blur",  "dark", "jpeg",   "half", "double", "gray", "occlude",
+          "reverse", "fast", "edge", "zoom", "rotate", "spin", "roll"};
 }
 
 bool reorders_frames(std::string_view kind) { return kind == "reverse" || kind == "fast"; }
@@ -81,7 +82,7 @@ cv::Size resized_size(std::string_view kind, const cv::Size& s) {
 
 bool resizes(std::string_view kind) { return kind == "half" || kind == "double"; }
 
-bool turns_view(std::string_view kind) { return kind == "rotate" || kind == "spin"; }
+bool turns_view(std::string_view kind) { return kind == "rotate" || kind == "spin" || kind == "roll"; }
 
 // The centre of `b` (edge coordinates) in pixel-centre coordinates.
 cv::Point2d centre_of(const cv::Rect2d& b) { return {b.x + 0.5 * b.width - 0.5, b.y + 0.5 * b.height - 0.5}; }
@@ -145,19 +146,20 @@ cv::Rect2d zoomed(const cv::Rect2d& b, const Crop& c) {
   return {(b.x - c.origin.x) / c.scale, (b.y - c.origin.y) / c.scale, b.width / c.scale, b.height / c.scale};
 }
 
-// The turn of played frame `index` of `frames`: the frame's pixel-centre coordinates p go to
-// about + R(a) (p - about), a = end * index / (frames - 1), clockwise on screen.
-cv::Matx23d turn_map(const cv::Point2d& about, double end, std::size_t frames, std::size_t index) {
-  const double a = frames > 1 ? end * double(std::min(index, frames - 1)) / double(frames - 1) : 0.0;
+// The turn of played frame `index`: the frame's pixel-centre coordinates p go to
+// about + R(a) (p - about), clockwise on screen, a = end (index - first) / (last - first) between the
+// turn's first and last frames, 0 before them and `end` after (0 throughout when last <= first).
+cv::Matx23d turn_map(const cv::Point2d& about, double end, std::size_t first, std::size_t last, std::size_t index) {
+  const double a = last > first ? end * double(std::clamp(index, first, last) - first) / double(last - first) : 0.0;
   const double c = std::cos(a), s = std::sin(a);
   return {c, -s, about.x - c * about.x + s * about.y, s, c, about.y - s * about.x - c * about.y};
 }
 
-// The turn of played frame `index` for `t`: about its fixed point, or (spin) about that frame's
-// point.
+// The turn of played frame `index` for `t`: about its fixed point, or (spin, roll) about that
+// frame's point.
 cv::Matx23d turn_map(const Degradation::Turn& t, std::size_t index) {
   const cv::Point2d about = t.centres.empty() ? t.about : t.centres[std::min(index, t.centres.size() - 1)];
-  return turn_map(about, t.end, t.frames, index);
+  return turn_map(about, t.end, t.first, t.last, index);
 }
 
 // The upright bounding box of `b` (edge coordinates) turned by `m` (pixel-centre coordinates).
@@ -320,7 +322,7 @@ Status Degradation::fit(const Truth& played, const cv::Size& original) {
   if (!needs_fit) return Status::ok();
   std::size_t start = 0;
   while (start < played.size() && !played[start]) ++start;
-  if (start >= played.size()) return Status::error("edge, zoom, rotate, spin: no ground-truth box to fit to");
+  if (start >= played.size()) return Status::error("edge, zoom, rotate, spin, roll: no ground-truth box to fit to");
   // Walk the chain with the truth in each step's coordinates.
   Truth boxes = played;
   cv::Size s = original;
@@ -357,13 +359,13 @@ Status Degradation::fit(const Truth& played, const cv::Size& original) {
       zooms_.push_back(z);
     } else if (kind == "rotate") {
       // About the middle of the centres, in pixel-centre coordinates.
-      Turn t{middle_of_centres(boxes, s) - cv::Point2d{0.5, 0.5}, 10.0 * CV_PI / 180.0, boxes.size(), {}};
+      Turn t{middle_of_centres(boxes, s) - cv::Point2d{0.5, 0.5}, 10.0 * CV_PI / 180.0, 0, boxes.size() - 1, {}};
       const cv::Rect2d view{0.0, 0.0, double(s.width), double(s.height)};
       for (int degrees = 90; degrees > 10; --degrees) {  // the largest turn that keeps every target in view
         bool in_view = true;
         for (std::size_t k = 0; k < boxes.size() && in_view; ++k) {
           if (!boxes[k]) continue;
-          const cv::Rect2d b = turned(*boxes[k], turn_map(t.about, degrees * CV_PI / 180.0, t.frames, k));
+          const cv::Rect2d b = turned(*boxes[k], turn_map(t.about, degrees * CV_PI / 180.0, t.first, t.last, k));
           const cv::Point2d c{b.x + 0.5 * b.width, b.y + 0.5 * b.height};
           in_view = view.contains(c) && (b & view).area() >= 0.5 * b.area();
         }
@@ -373,14 +375,16 @@ Status Degradation::fit(const Truth& played, const cv::Size& original) {
         }
       }
       for (std::size_t k = 0; k < boxes.size(); ++k) {
-        if (boxes[k]) boxes[k] = turned(*boxes[k], turn_map(t.about, t.end, t.frames, k));
+        if (boxes[k]) boxes[k] = turned(*boxes[k], turn_map(t, k));
       }
       turns_.push_back(t);
-    } else if (kind == "spin") {
+    } else if (kind == "spin" || kind == "roll") {
       // A full turn about the target: each frame's point is its box's centre, the last one seen
-      // for a frame without a box (the first box's before it).
-      if (!boxes[start]) return Status::error("spin: the first box is out of view");
-      Turn t{{}, 2.0 * CV_PI, boxes.size(), {}};
+      // for a frame without a box (the first box's before it). Spin turns over the whole copy,
+      // roll over its middle third only.
+      if (!boxes[start]) return Status::error(kind + ": the first box is out of view");
+      const std::size_t n = boxes.size();
+      Turn t{{}, 2.0 * CV_PI, kind == "spin" ? 0 : n / 3, kind == "spin" ? n - 1 : (2 * n) / 3, {}};
       cv::Point2d about = centre_of(*boxes[start]);
       t.centres.resize(boxes.size());
       for (std::size_t k = 0; k < boxes.size(); ++k) {

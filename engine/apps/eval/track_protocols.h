@@ -15,7 +15,8 @@
 //        reaches the view's edge and half of it leaves the view (OTB's out-of-view); "zoom" zooms
 //        in steadily over the sequence, so that the target grows up to twice its size (OTB's scale
 //        variation); "rotate" turns the view steadily, up to 90 degrees (OTB's in-plane rotation;
-//        a down-looking camera on a yawing vehicle); "spin" turns it a full turn about the target.
+//        a down-looking camera on a yawing vehicle); "spin" turns it a full turn about the target,
+//        "roll" the same turn within the middle third of the copy.
 #include <opencv2/core.hpp>
 
 #include <cstddef>
@@ -72,6 +73,9 @@ class Degradation {
   // - spin: as rotate, but a full turn (a_end = 360 degrees) about each frame's own point, the
   //   centre of its truth box (of the last box before it, for a frame without one): the target
   //   stays where it is and turns over, as a rolling target does (OTB's MotorRolling kind).
+  // - roll: as spin, but the full turn over the middle third of the copy, upright before it and
+  //   after: a fast turn that starts and stops at once (3 turns per copy's length: 9 degrees a
+  //   frame on a sequence of 120 frames).
   // An error when `played` has no box.
   Status fit(const Truth& played, const cv::Size& original);
   [[nodiscard]] std::string spec() const;  // "noise,half"; "" when empty
@@ -95,7 +99,7 @@ class Degradation {
   struct Turn {
     cv::Point2d about;  // the fixed point (pixel-centre coordinates of the frame the turn sees)
     double end = 0.0;   // a_end, radians
-    std::size_t frames = 1;
+    std::size_t first = 0, last = 0;  // the played frames the turn starts and ends on (0 and n - 1 but roll's)
     std::vector<cv::Point2d> centres;  // spin: each played frame's own fixed point
   };
 
@@ -108,7 +112,7 @@ class Degradation {
   };
   std::vector<cv::Rect> windows_;  // of each "edge", in chain order (fit())
   std::vector<Zoom> zooms_;        // of each "zoom", in chain order (fit())
-  std::vector<Turn> turns_;        // of each "rotate", in chain order (fit())
+  std::vector<Turn> turns_;        // of each "rotate", "spin" and "roll", in chain order (fit())
   [[nodiscard]] const cv::Rect& window(std::size_t edge) const;
   [[nodiscard]] const Zoom& zoom(std::size_t k) const;
   [[nodiscard]] const Turn& turn(std::size_t k) const;

@@ -909,7 +909,8 @@ void add_vision_commands(CLI::App& app) {
                     "track a degraded copy made in memory: noise, blur, dark, jpeg, half, double (twice the resolution), "
                     "gray, occlude (8 of every 40 frames), reverse (played backwards), fast (every second frame), edge (cut so the target half leaves the "
                     "view), zoom (a steady zoom in, the target up to twice its size), rotate (a steady turn of the view, "
-                    "up to 90 degrees), spin (a full turn of the view about the target); comma-separate to chain");
+                    "up to 90 degrees), spin (a full turn of the view about the target), roll (that turn within the middle third); "
+                    "comma-separate to chain");
   track->add_option("--baseline", track_args->baseline, "tracker the others are compared with (several trackers)");
   track->add_option("--boxes", track_args->boxes_dir,
                     "write each tracker's boxes of the plain run to DIR/<tracker>.txt (OTB format, 1-based x,y,w,h), and "
