@@ -198,6 +198,12 @@ TEST(TrackerFactory, ValidateNamesTheKey) {
   o.kcf.rotation.small_turn_deg = std::nan("");
   EXPECT_NE(message(o).find("trackers.kcf.rotation.small_turn_deg"), std::string::npos) << message(o);
   o = TrackerOptions{};
+  o.kcf.rotation.sampled_angles = 31;  // more than number_of_angles (29)
+  EXPECT_NE(message(o).find("trackers.kcf.rotation.sampled_angles"), std::string::npos) << message(o);
+  o = TrackerOptions{};
+  o.bacf.rotation.sampled_angles = 14;  // even: no middle sample
+  EXPECT_NE(message(o).find("trackers.bacf.rotation.sampled_angles"), std::string::npos) << message(o);
+  o = TrackerOptions{};
   o.struck.budget = 1;
   EXPECT_NE(message(o).find("trackers.struck.budget"), std::string::npos) << message(o);
   o = TrackerOptions{};
@@ -506,11 +512,12 @@ TEST(Kcf, SmallTurnsAreTakenOnlyInPart) {
   }
 }
 
-// A turn of 3 degrees a frame for half a turn, with DAT's small turns taken in part: the 1-D
+// A turn of 3 degrees a frame for half a turn, with DAT's small turns taken in part, over the
+// eighteenth session's range of +-16 degrees (17 turns): the 1-D
 // correlation over the turns finds only part of each frame's turn, so without the turn prediction
 // the angle falls behind beyond the turns sampled and the target is lost from the turned samples
-// (measured: 146 degrees behind at the end, the centre 34 px off); with it the angle stays with
-// the target (0.1 degrees behind, the centre within 0.3 px).
+// (measured: 154 degrees behind at the end, the centre 44 px off); with it the angle stays with
+// the target (0.25 degrees behind, the centre within 0.3 px).
 TEST(Kcf, AFastTurnIsFollowedByPredictingIt) {
   const cv::Mat background = testing::textured_image({480, 360}, 54);
   const cv::Mat patch = testing::textured_image({90, 54}, 55, 60);
@@ -524,6 +531,10 @@ TEST(Kcf, AFastTurnIsFollowedByPredictingIt) {
     config.rotation.enabled = true;
     config.rotation.small_turn_deg = 15.0;
     config.rotation.prediction = prediction;
+    // The eighteenth session's range, +-16 degrees: with the default +-28 the wider range alone
+    // follows 3 degrees a frame (Kcf.ATurnThatStartsAtOnceIsCaught needs both at 9).
+    config.rotation.number_of_angles = 17;
+    config.rotation.sampled_angles = 17;
     std::unique_ptr<Tracker> kcf = make_kcf_tracker(config);
     ASSERT_TRUE(kcf->init(frame(0), {155.0, 143.0, 90.0, 54.0}).is_ok());
     constexpr int kFrames = 60;  // 180 degrees
@@ -582,4 +593,56 @@ TEST(Kcf, AFeaturelessFrameLeavesTheTurnAsItIs) {
 }
 
 }  // namespace
+// A turn that starts at once, at 9 degrees a frame after five still frames, on a textured target
+// and on a thin one (as small as Crossing's pedestrian). The rotation filter finds a turn between
+// two frames only in about the inner third of its range, and the turn prediction builds up from
+// what it finds. Over +-28 degrees (the default) with the prediction the turn is caught within a
+// few frames: measured 4.0 and 0.0 degrees behind after 10 turning frames, within 2.8 degrees
+// from then on. Over +-16 degrees (17 turns, the eighteenth session's range) it is not: 90 and 70
+// degrees behind after 10 frames. Nor is it without the prediction: 59 and 29 degrees behind, and
+// then lost.
+TEST(Kcf, ATurnThatStartsAtOnceIsCaught) {
+  const cv::Mat background = testing::textured_image({480, 360}, 54);
+  const double deg = CV_PI / 180.0;
+  constexpr double kStep = 9.0;
+  constexpr int kStill = 5;
+  enum class Variant { wide, narrow, unpredicted };
+  for (const cv::Size size : {cv::Size{90, 54}, cv::Size{20, 56}}) {
+    const cv::Mat patch = testing::textured_image(size, 55, size.area() / 80);
+    const auto centre = [](int k) { return cv::Point2d{200.0 + 1.5 * k, 170.0 + 0.5 * k}; };
+    const auto turn = [&](int k) { return std::max(0, k - kStill) * kStep * deg; };
+    const auto frame = [&](int k) { return testing::paste_turned(background, patch, centre(k), turn(k)); };
+    for (const Variant variant : {Variant::wide, Variant::narrow, Variant::unpredicted}) {
+      SCOPED_TRACE(cv::format("%dx%d, variant %d", size.width, size.height, int(variant)));
+      KcfConfig config = bacf_config();
+      config.rotation.enabled = true;
+      config.rotation.small_turn_deg = 15.0;  // as in DAT
+      if (variant == Variant::narrow) {
+        config.rotation.number_of_angles = 17;
+        config.rotation.sampled_angles = 17;
+      }
+      if (variant == Variant::unpredicted) config.rotation.prediction = 0.0;
+      std::unique_ptr<Tracker> kcf = make_kcf_tracker(config);
+      const cv::Point2d c0 = centre(0);
+      ASSERT_TRUE(kcf->init(frame(0), {c0.x - 0.5 * size.width, c0.y - 0.5 * size.height, double(size.width),
+                                       double(size.height)})
+                      .is_ok());
+      double worst_late = 0.0, at_ten = 0.0;
+      for (int k = 1; k <= kStill + 30; ++k) {
+        ASSERT_TRUE(kcf->update(frame(k)).is_ok()) << k;
+        const double behind = std::abs(std::remainder(turn(k) - kcf->oriented()->angle, 2.0 * CV_PI));
+        if (k == kStill + 10) at_ten = behind;
+        if (k > kStill + 10) worst_late = std::max(worst_late, behind);
+      }
+      if (variant == Variant::wide) {
+        EXPECT_LT(at_ten, 6.0 * deg);
+        EXPECT_LT(worst_late, 5.0 * deg);
+        EXPECT_LT(cv::norm(kcf->oriented()->centre - centre(kStill + 30)), 3.0);
+      } else {
+        EXPECT_GT(worst_late, 90.0 * deg);
+      }
+    }
+  }
+}
+
 }  // namespace superion::vision

@@ -34,11 +34,12 @@ cv::Mat complex_divide(const cv::Mat& a, const cv::Mat& b) {
 }
 
 // The rotation filter is the scale filter's machinery over turns: steps of step_deg as the factor
-// e^step, whose log is the turn (ScaleFilter::Axis::rotation).
+// e^step, whose log is the turn (ScaleFilter::Axis::rotation); sampled_angles of the
+// number_of_angles turns sampled, as sampled_scales of the scales (fDSST's interpolation).
 ScaleFilterConfig as_filter(const RotationFilterConfig& r) {
   ScaleFilterConfig c;
   c.number_of_scales = r.number_of_angles;
-  c.sampled_scales = r.number_of_angles;
+  c.sampled_scales = r.sampled_angles;
   c.scale_step = std::exp(r.step_deg * CV_PI / 180.0);
   c.sigma_factor = r.sigma_factor;
   c.lambda = r.lambda;
@@ -464,6 +465,11 @@ void RotationFilterConfig::validate(std::string_view prefix) const {
   if (number_of_angles % 2 == 0) {
     throw std::invalid_argument(detail::key_name(prefix, "number_of_angles") + " = " +
                                 std::to_string(number_of_angles) + " must be odd (the middle turn is the current angle)");
+  }
+  detail::require_in_range(prefix, "sampled_angles", sampled_angles, 3, number_of_angles);
+  if (sampled_angles % 2 == 0) {
+    throw std::invalid_argument(detail::key_name(prefix, "sampled_angles") + " = " + std::to_string(sampled_angles) +
+                                " must be odd (the middle sample is the current angle)");
   }
   detail::require_above(prefix, "step_deg", step_deg, 0.0, 10.0);
   detail::require_above(prefix, "max_angle_deg", max_angle_deg, 0.0, 180.0);

@@ -46,9 +46,11 @@ struct ScaleFilterConfig {
   void validate(std::string_view prefix = "scale") const;
 };
 
-// The target's in-plane rotation: the scale filter's one-dimensional correlation filter over
-// `number_of_angles` turns of the target box (step_deg apart, about the current angle, at the
-// current scale; fHOG only) instead of scales, run after the scale, its peak refined below a step.
+// The target's in-plane rotation: the scale filter's one-dimensional correlation filter over turns
+// of the target box instead of scales (about the current angle, at the current scale; fHOG only),
+// run after the scale: `sampled_angles` turns sampled evenly over the range of `number_of_angles`
+// turns step_deg apart, the response interpolated to every one of these (fDSST's interpolation,
+// as scale.sampled_scales) and its peak refined below a step.
 // Every sample of the tracker (translation, scale, colour) is then taken in the turned target's
 // axes, and the tracker reports the turned box (Tracker::oriented()): the servo sees the corners
 // turn, and the upright box is that of the ellipse inscribed in them. A camera looking down from a
@@ -57,10 +59,20 @@ struct ScaleFilterConfig {
 // in DAT").
 struct RotationFilterConfig {
   bool enabled = false;
-  int number_of_angles = 17;     // odd, [3, 65]
+  // The range: +-(number_of_angles - 1) / 2 x step_deg about the current angle (+-28 degrees).
+  // The filter finds a turn between two frames only in about the inner third of its range (the Hann
+  // window over the samples pulls the peak to the middle): 17 turns 2 degrees apart (+-16) caught
+  // a turn starting at once at 3 degrees a frame, not at 5; 29 catch 9 (docs/vision.md, "A turn
+  // that starts at once"). 15 samples over it cost what 17 over +-16 did.
+  int number_of_angles = 29;     // odd, [3, 65]
+  int sampled_angles = 15;       // odd, [3, number_of_angles]
   double step_deg = 2.0;         // (0, 10]
   double max_angle_deg = 180.0;  // the angle is kept within +-this, (0, 180]; at 180 it wraps (a full turn)
-  double sigma_factor = 0.25;    // label std = sigma_factor * sqrt(number_of_angles) steps, (0, 10]
+  // Label std = sigma_factor * sqrt(number_of_angles) steps: 3.9 degrees, one sample's spacing. With
+  // DSST's 0.25 (2.7 degrees) the label is narrower than the samples are apart, and the
+  // interpolated response is coarse: the demo's servo settled at 2.0 px RMS instead of 1.4-1.6
+  // (docs/vision.md, "A turn that starts at once"). (0, 10]
+  double sigma_factor = 0.36;
   double lambda = 0.01;          // (0, 1]
   double learning_rate = 0.025;  // (0, 1]
   // The share of the response from the first frame's model, never updated, beside the adaptive
