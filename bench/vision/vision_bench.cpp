@@ -6,6 +6,7 @@
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include <cstdint>
 #include <memory>
 #include <string_view>
 #ifdef __GLIBC__
@@ -78,35 +79,32 @@ void BM_BaselineDetect640x480(benchmark::State& state) {
 }
 BENCHMARK(BM_BaselineDetect640x480)->Unit(benchmark::kMillisecond);
 
-// A 640x360 stream: a 100x100 textured target drifting back and forth over a textured background.
-struct TrackingStream {
-  TrackingStream() {
-    const cv::Mat background = testing::textured_image({640, 360}, 61);
-    const cv::Mat target = testing::textured_image({100, 100}, 62, 120);
+// A textured target drifting back and forth over a textured view for 40 frames: from `start`
+// (its top-left corner) by `step` px a frame for 20 frames, then back.
+struct DriftingStream {
+  DriftingStream(const cv::Size& view, const cv::Size& target_size, std::uint64_t seed, int shapes,
+                 const cv::Point& start, const cv::Point& step)
+      : box(start.x, start.y, target_size.width, target_size.height) {
+    const cv::Mat background = testing::textured_image(view, seed);
+    const cv::Mat target = testing::textured_image(target_size, seed + 1, shapes);
     for (int k = 0; k < 40; ++k) {
-      const int step = k < 20 ? k : 40 - k;
-      frames.push_back(testing::paste(background, target, position(step)));
+      const int n = k < 20 ? k : 40 - k;
+      frames.push_back(testing::paste(background, target, start + n * step));
     }
   }
-  static cv::Point position(int step) { return {200 + 3 * step, 120 + 2 * step}; }
-  static cv::Rect2d first_box() { return {200, 120, 100, 100}; }
+  cv::Rect2d box;  // the first frame's
   std::vector<cv::Mat> frames;
 };
 
-// A 352x288 stream with a small, tall target (20x56, Crossing's pedestrian is about 17x50): the
-// case where DAT's fps ratio to CSRT is smallest, since both trackers' costs shrink with the target
-// but DAT's scale and rotation samples keep a floor of 512 px each.
-struct SmallTargetStream {
-  SmallTargetStream() {
-    const cv::Mat background = testing::textured_image({352, 288}, 63);
-    const cv::Mat target = testing::textured_image({20, 56}, 64, 12);
-    for (int k = 0; k < 40; ++k) {
-      const int step = k < 20 ? k : 40 - k;
-      frames.push_back(testing::paste(background, target, {120 + 2 * step, 100 + step}));
-    }
-  }
-  static cv::Rect2d first_box() { return {120, 100, 20, 56}; }
-  std::vector<cv::Mat> frames;
+// 640x360 with a 100x100 target.
+struct TrackingStream : DriftingStream {
+  TrackingStream() : DriftingStream({640, 360}, {100, 100}, 61, 120, {200, 120}, {3, 2}) {}
+};
+
+// 352x288 with a small, tall target (20x56; Crossing's pedestrian is about 17x50): DAT's scale and
+// rotation samples keep a floor of 512 px each, so its cost shrinks less than the target does.
+struct SmallTargetStream : DriftingStream {
+  SmallTargetStream() : DriftingStream({352, 288}, {20, 56}, 63, 12, {120, 100}, {2, 1}) {}
 };
 
 // rotation: our KCF's rotation filter on (kcf, bacf).
@@ -117,7 +115,7 @@ void BM_TrackerStep(benchmark::State& state, const std::string& name, bool rotat
   options.kcf.rotation.enabled = rotation;
   options.bacf.rotation.enabled = rotation;
   std::unique_ptr<Tracker> tracker = make_tracker(name, options).value();
-  if (!tracker->init(s.frames[0], Stream::first_box())) {
+  if (!tracker->init(s.frames[0], s.box)) {
     state.SkipWithError("init");
     return;
   }
@@ -134,7 +132,7 @@ void BM_DatStep(benchmark::State& state, const std::string& tracker) {
   TargetTrackerConfig config;
   config.tracker = tracker;
   TargetTracker dat(config);
-  if (!dat.start(s.frames[0], Stream::first_box())) {
+  if (!dat.start(s.frames[0], s.box)) {
     state.SkipWithError("start");
     return;
   }
