@@ -507,7 +507,9 @@ TEST(Kcf, SmallTurnsAreTakenOnlyInPart) {
       // The upright box is the taken turn's: 3 degrees widen the 90 x 54 box by less than a pixel.
       const cv::Size2d bound = ellipse_bounding_size(kcf->oriented()->size, kcf->oriented()->angle);
       EXPECT_NEAR(u.value().box.width, bound.width, 1e-6);
-      if (turn_deg < 10.0) EXPECT_LT(u.value().box.width, 91.5);
+      if (turn_deg < 10.0) {
+        EXPECT_LT(u.value().box.width, 91.5);
+      }
     }
   }
 }
@@ -592,7 +594,6 @@ TEST(Kcf, AFeaturelessFrameLeavesTheTurnAsItIs) {
   }
 }
 
-}  // namespace
 // A turn that starts at once, at 9 degrees a frame after five still frames, on a textured target
 // and on a thin one (as small as Crossing's pedestrian). The rotation filter finds a turn between
 // two frames only in about the inner third of its range, and the turn prediction builds up from
@@ -645,4 +646,5 @@ TEST(Kcf, ATurnThatStartsAtOnceIsCaught) {
   }
 }
 
+}  // namespace
 }  // namespace superion::vision

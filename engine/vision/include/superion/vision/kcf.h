@@ -70,7 +70,7 @@ struct RotationFilterConfig {
   double max_angle_deg = 180.0;  // the angle is kept within +-this, (0, 180]; at 180 it wraps (a full turn)
   // Label std = sigma_factor * sqrt(number_of_angles) steps: 3.9 degrees, one sample's spacing. With
   // DSST's 0.25 (2.7 degrees) the label is narrower than the samples are apart, and the
-  // interpolated response is coarse: the demo's servo settled at 2.0 px RMS instead of 1.4-1.6
+  // interpolated response is coarse: the demo's servo settled at 2.0 px RMS instead of 1.3-1.5
   // (docs/vision.md, "A turn that starts at once"). (0, 10]
   double sigma_factor = 0.36;
   double lambda = 0.01;          // (0, 1]
