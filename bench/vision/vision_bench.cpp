@@ -107,13 +107,18 @@ struct SmallTargetStream : DriftingStream {
   SmallTargetStream() : DriftingStream({352, 288}, {20, 56}, 63, 12, {120, 100}, {2, 1}) {}
 };
 
-// rotation: our KCF's rotation filter on (kcf, bacf).
+// Our KCF's rotation filter (kcf, bacf): off, on, or on without its turn search (the search's
+// own cost on a stream where it never searches the whole circle: one view a frame).
+enum class Rotation { off, on, without_search };
+
 template <typename Stream>
-void BM_TrackerStep(benchmark::State& state, const std::string& name, bool rotation) {
+void BM_TrackerStep(benchmark::State& state, const std::string& name, Rotation rotation) {
   static const Stream s;
   TrackerOptions options;
-  options.kcf.rotation.enabled = rotation;
-  options.bacf.rotation.enabled = rotation;
+  for (RotationFilterConfig* r : {&options.kcf.rotation, &options.bacf.rotation}) {
+    r->enabled = rotation != Rotation::off;
+    if (rotation == Rotation::without_search) r->search_step_deg = 0.0;
+  }
   std::unique_ptr<Tracker> tracker = make_tracker(name, options).value();
   if (!tracker->init(s.frames[0], s.box)) {
     state.SkipWithError("init");
@@ -148,10 +153,15 @@ void BM_DatStep(benchmark::State& state, const std::string& tracker) {
 
 void register_tracking_benchmarks() {
   for (const std::string& name : tracker_names()) {
-    benchmark::RegisterBenchmark(("BM_TrackerStep640x360/" + name).c_str(), BM_TrackerStep<TrackingStream>, name, false)
+    benchmark::RegisterBenchmark(("BM_TrackerStep640x360/" + name).c_str(), BM_TrackerStep<TrackingStream>, name,
+                                 Rotation::off)
         ->Unit(benchmark::kMillisecond);
     if (name == "kcf" || name == "bacf") {
-      benchmark::RegisterBenchmark(("BM_TrackerStep640x360/" + name + "+rot").c_str(), BM_TrackerStep<TrackingStream>, name, true)
+      benchmark::RegisterBenchmark(("BM_TrackerStep640x360/" + name + "+rot").c_str(), BM_TrackerStep<TrackingStream>,
+                                   name, Rotation::on)
+          ->Unit(benchmark::kMillisecond);
+      benchmark::RegisterBenchmark(("BM_TrackerStep640x360/" + name + "+rot-search").c_str(),
+                                   BM_TrackerStep<TrackingStream>, name, Rotation::without_search)
           ->Unit(benchmark::kMillisecond);
     }
     benchmark::RegisterBenchmark(("BM_DatStep640x360/" + name).c_str(), BM_DatStep<TrackingStream>, name)
@@ -161,7 +171,7 @@ void register_tracking_benchmarks() {
   benchmark::RegisterBenchmark("BM_DatStepSmall352x288/bacf", BM_DatStep<SmallTargetStream>, "bacf")
       ->Unit(benchmark::kMillisecond);
   benchmark::RegisterBenchmark("BM_TrackerStepSmall352x288/opencv-csrt", BM_TrackerStep<SmallTargetStream>,
-                               "opencv-csrt", false)
+                               "opencv-csrt", Rotation::off)
       ->Unit(benchmark::kMillisecond);
 }
 

@@ -29,7 +29,8 @@ add_library(superion_vision STATIC
   src/target_tracker.cpp
   src/track_metrics.cpp
   src/tracker.cpp
-  src/tracker_factory.cpp)
+  src/tracker_factory.cpp
+  src/turn_search.cpp)
 target_include_directories(superion_vision PUBLIC include PRIVATE src)
 target_include_directories(superion_vision SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})
 target_link_libraries(superion_vision

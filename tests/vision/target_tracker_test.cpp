@@ -61,7 +61,9 @@ TEST_P(DatTest, TracksAMovingTarget) {
     EXPECT_NEAR(r.box.y + 0.5 * r.box.height, bound.y + 0.5 * bound.height, 1e-6);
     EXPECT_LE(r.box.width, bound.width + 1e-6);
     EXPECT_LE(r.box.height, bound.height + 1e-6);
-    if (GetParam() != "kcf" && GetParam() != "bacf") EXPECT_EQ(bound, r.box);
+    if (GetParam() != "kcf" && GetParam() != "bacf") {
+      EXPECT_EQ(bound, r.box);
+    }
     EXPECT_TRUE(std::isfinite(r.phog_distance));
     EXPECT_LE(r.phog_distance, dat.config().phog_loss_threshold);
     EXPECT_EQ(r.image_size, (cv::Size{480, 360}));

@@ -204,6 +204,15 @@ TEST(TrackerFactory, ValidateNamesTheKey) {
   o.bacf.rotation.sampled_angles = 14;  // even: no middle sample
   EXPECT_NE(message(o).find("trackers.bacf.rotation.sampled_angles"), std::string::npos) << message(o);
   o = TrackerOptions{};
+  o.kcf.rotation.search_step_deg = 5.0;  // below 10: too many turns to compare
+  EXPECT_NE(message(o).find("trackers.kcf.rotation.search_step_deg"), std::string::npos) << message(o);
+  o = TrackerOptions{};
+  o.bacf.rotation.search_gate = 0.0;
+  EXPECT_NE(message(o).find("trackers.bacf.rotation.search_gate"), std::string::npos) << message(o);
+  o = TrackerOptions{};
+  o.bacf.rotation.search_accept = std::nan("");
+  EXPECT_NE(message(o).find("trackers.bacf.rotation.search_accept"), std::string::npos) << message(o);
+  o = TrackerOptions{};
   o.struck.budget = 1;
   EXPECT_NE(message(o).find("trackers.struck.budget"), std::string::npos) << message(o);
   o = TrackerOptions{};
@@ -537,6 +546,9 @@ TEST(Kcf, AFastTurnIsFollowedByPredictingIt) {
     // follows 3 degrees a frame (Kcf.ATurnThatStartsAtOnceIsCaught needs both at 9).
     config.rotation.number_of_angles = 17;
     config.rotation.sampled_angles = 17;
+    // Without the turn search, which finds the turn again (without the prediction: 8.7 degrees
+    // behind at the end, the centre 0.7 px off).
+    config.rotation.search_step_deg = 0.0;
     std::unique_ptr<Tracker> kcf = make_kcf_tracker(config);
     ASSERT_TRUE(kcf->init(frame(0), {155.0, 143.0, 90.0, 54.0}).is_ok());
     constexpr int kFrames = 60;  // 180 degrees
@@ -623,6 +635,7 @@ TEST(Kcf, ATurnThatStartsAtOnceIsCaught) {
         config.rotation.sampled_angles = 17;
       }
       if (variant == Variant::unpredicted) config.rotation.prediction = 0.0;
+      if (variant != Variant::wide) config.rotation.search_step_deg = 0.0;  // the filter's own catch
       std::unique_ptr<Tracker> kcf = make_kcf_tracker(config);
       const cv::Point2d c0 = centre(0);
       ASSERT_TRUE(kcf->init(frame(0), {c0.x - 0.5 * size.width, c0.y - 0.5 * size.height, double(size.width),
@@ -641,6 +654,50 @@ TEST(Kcf, ATurnThatStartsAtOnceIsCaught) {
         EXPECT_LT(cv::norm(kcf->oriented()->centre - centre(kStill + 30)), 3.0);
       } else {
         EXPECT_GT(worst_late, 90.0 * deg);
+      }
+    }
+  }
+}
+
+// A turn the rotation filter cannot follow: the target, still for five frames, is turned upside
+// down at once, far beyond the filter's +-28 degrees, and stays so while it drifts. The turn search
+// finds the turn again (measured 0.6 and 0.3 degrees off from the 11th turned frame on); without
+// it the angle stays where the filter left it, 180 degrees off. (An abrupt turn of 45-150 degrees
+// mostly moves the translation filter's centre off the target as well, 8-36 px, and the search,
+// which compares the views at that centre, then finds nothing better: docs/vision.md, "A turn lost
+// and found".)
+TEST(Kcf, ATurnLostIsFoundAgainByTheTurnSearch) {
+  const cv::Mat background = testing::textured_image({480, 360}, 60);
+  const double deg = CV_PI / 180.0;
+  constexpr double kTurn = 180.0;
+  constexpr int kStill = 5;
+  for (const cv::Size size : {cv::Size{90, 54}, cv::Size{20, 56}}) {
+    const cv::Mat patch = testing::textured_image(size, 61, size.area() / 80);
+    const auto centre = [](int k) { return cv::Point2d{200.0 + 1.0 * k, 170.0 + 0.5 * k}; };
+    const auto turn = [&](int k) { return k > kStill ? kTurn * deg : 0.0; };
+    const auto frame = [&](int k) { return testing::paste_turned(background, patch, centre(k), turn(k)); };
+    for (const bool search : {true, false}) {
+      SCOPED_TRACE(cv::format("%dx%d, %s", size.width, size.height, search ? "search" : "no search"));
+      KcfConfig config = bacf_config();
+      config.rotation.enabled = true;
+      config.rotation.small_turn_deg = 15.0;  // as in DAT
+      if (!search) config.rotation.search_step_deg = 0.0;
+      std::unique_ptr<Tracker> kcf = make_kcf_tracker(config);
+      const cv::Point2d c0 = centre(0);
+      ASSERT_TRUE(kcf->init(frame(0), {c0.x - 0.5 * size.width, c0.y - 0.5 * size.height, double(size.width),
+                                       double(size.height)})
+                      .is_ok());
+      double worst_late = 0.0;
+      for (int k = 1; k <= kStill + 30; ++k) {
+        ASSERT_TRUE(kcf->update(frame(k)).is_ok()) << k;
+        const double behind = std::abs(std::remainder(turn(k) - kcf->oriented()->angle, 2.0 * CV_PI));
+        if (k > kStill + 10) worst_late = std::max(worst_late, behind);
+      }
+      if (search) {
+        EXPECT_LT(worst_late, 5.0 * deg);
+        EXPECT_LT(cv::norm(kcf->oriented()->centre - centre(kStill + 30)), 3.0);
+      } else {
+        EXPECT_GT(worst_late, 60.0 * deg);
       }
     }
   }

@@ -14,6 +14,7 @@
 #include "scale_filter.h"
 #include "superion/vision/correlation.h"
 #include "superion/vision/fhog.h"
+#include "turn_search.h"
 
 namespace superion::vision {
 namespace {
@@ -64,6 +65,7 @@ class Kcf final : public Tracker {
         // channels the filter took about 1.7 times as long (docs/vision.md, "The rotation filter").
         rotation_filter_(as_filter(config_.rotation), /*use_color=*/false, detail::ScaleFilter::Axis::rotation,
                          config_.rotation.max_angle_deg * CV_PI / 180.0, config_.rotation.anchor_weight),
+        turn_search_(config_.rotation),
         histogram_(config_.color_histogram.bins) {
     config_.validate();
   }
@@ -121,6 +123,8 @@ class Kcf final : public Tracker {
     if (config_.color_histogram.enabled) histogram_.learn(patch_, target_in_patch(x), 1.0);
     if (config_.scale.enabled) scale_filter_.init(frame, centre_, target_size_, taken_turn());
     if (config_.rotation.enabled) rotation_filter_.init(frame, centre_, target_size_, angle_);
+    turn_search_.clear();
+    if (config_.rotation.enabled && turn_search_.enabled()) turn_search_.init(frame, centre_, target_size_, angle_);
   }
 
   TrackerUpdate do_update(const cv::Mat& frame) override {
@@ -133,6 +137,7 @@ class Kcf final : public Tracker {
     held_velocity_ = velocity_;
     held_turn_velocity_ = turn_velocity_;
     held_log_factors_ = log_factors_;
+    held_search_ = turn_search_.state();
     const Sample z = features(frame, clamp_to(frame, centre_ + config_.motion_prediction * velocity_));
     cv::Mat response;
     if (background_aware()) {
@@ -186,6 +191,13 @@ class Kcf final : public Tracker {
       // samples keep the last angle (predicting theirs too cost 0.002 of the thirteen-copy measure).
       angle_ = rotation_filter_.estimate(frame, centre_, scale_, rotation_filter_.clamp(angle_ + r.prediction * turn_velocity_));
       turn_velocity_ += r.velocity_rate * (std::remainder(angle_ - held_angle_, 2.0 * CV_PI) - turn_velocity_);
+      // A turn lost: the angle jumps to where the target looks as first seen (TurnSearch), and the
+      // turn rate starts again from there.
+      const cv::Size2d size{target_size_.width * scale_, target_size_.height * scale_};
+      if (const std::optional<double> found = turn_search_.check(frame, centre_, size, angle_)) {
+        angle_ = rotation_filter_.clamp(*found);
+        turn_velocity_ = 0.0;
+      }
     }
 
     TrackerUpdate result;
@@ -214,6 +226,7 @@ class Kcf final : public Tracker {
     velocity_ = held_velocity_;
     turn_velocity_ = held_turn_velocity_;
     log_factors_ = held_log_factors_;  // the colour scale rescue's history without the frame
+    turn_search_.restore(held_search_);
     return box();
   }
   cv::Rect2d do_relocate(const cv::Rect2d& to) override {
@@ -223,6 +236,7 @@ class Kcf final : public Tracker {
       scale_ = held_scale_;
       angle_ = held_angle_;
       log_factors_ = held_log_factors_;
+      turn_search_.restore(held_search_);
     }
     // The tracker's centre is pixel-centre (box()); the size at the same aspect, such that the
     // upright box of the target, turned as it is (box()), has the area of `to`.
@@ -288,6 +302,7 @@ class Kcf final : public Tracker {
     velocity_ = {0.0, 0.0};
     turn_velocity_ = 0.0;
     angle_ = 0.0;
+    turn_search_.clear();
   }
 
  private:
@@ -384,6 +399,8 @@ class Kcf final : public Tracker {
   std::vector<cv::Mat> spectra_;  // the last sample's spectra, for the background-aware filter
   detail::ScaleFilter scale_filter_;
   detail::ScaleFilter rotation_filter_;
+  detail::TurnSearch turn_search_;
+  detail::TurnSearch::State held_search_;  // before the last estimate (hold)
   detail::ColorHistogram histogram_;
   cv::Size2d target_size_;  // at init, frame px
   cv::Point2d centre_;      // pixel-centre coordinates
@@ -480,6 +497,13 @@ void RotationFilterConfig::validate(std::string_view prefix) const {
   detail::require_in_range(prefix, "small_turn_deg", small_turn_deg, 0.0, 90.0);
   detail::require_in_range(prefix, "prediction", prediction, 0.0, 1.0);
   detail::require_above(prefix, "velocity_rate", velocity_rate, 0.0, 1.0);
+  if (!(search_step_deg == 0.0 || (search_step_deg >= 10.0 && search_step_deg <= 90.0))) {
+    throw std::invalid_argument(detail::key_name(prefix, "search_step_deg") + " = " + std::to_string(search_step_deg) +
+                                " must be 0 (no turn search) or within [10, 90]");
+  }
+  detail::require_above(prefix, "search_gate", search_gate, 0.0, 1.0);
+  detail::require_in_range(prefix, "search_margin", search_margin, 0.0, 1.0);
+  detail::require_in_range(prefix, "search_accept", search_accept, 0.0, 1.0);
 }
 
 void ColorScaleConfig::validate(std::string_view prefix) const {

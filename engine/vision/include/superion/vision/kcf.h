@@ -95,6 +95,19 @@ struct RotationFilterConfig {
   // prediction it has only the change of the turn rate to find. 0: off. [0, 1]
   double prediction = 1.0;
   double velocity_rate = 0.1;  // (0, 1]
+  // The turn search: the filter follows a turn from frame to frame within its range, and a turn it
+  // fell behind (a roll faster than it caught at its start) leaves the angle wrong for good, its
+  // adaptive model and the translation filter's learning the view in the wrong axes. So on every
+  // frame the target at the estimated angle is compared with its first view (the correlation of
+  // their fHOG vectors); when that similarity falls below search_gate x its running mean, the view
+  // is compared at every turn search_step_deg apart over the whole circle, and the angle jumps to
+  // the best turn when it beats the current angle by search_margin and reaches search_accept x the
+  // running mean (docs/vision.md, "A turn lost and found"). One view a frame, and the whole circle
+  // only when the gate opens. 0: off. Degrees, 0 or [10, 90].
+  double search_step_deg = 30.0;
+  double search_gate = 0.75;    // (0, 1]
+  double search_margin = 0.1;   // [0, 1]
+  double search_accept = 0.9;   // [0, 1]
 
   void validate(std::string_view prefix = "rotation") const;
 };
