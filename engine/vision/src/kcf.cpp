@@ -137,7 +137,6 @@ class Kcf final : public Tracker {
     held_velocity_ = velocity_;
     held_turn_velocity_ = turn_velocity_;
     held_log_factors_ = log_factors_;
-    held_search_ = turn_search_.state();
     const Sample z = features(frame, clamp_to(frame, centre_ + config_.motion_prediction * velocity_));
     cv::Mat response;
     if (background_aware()) {
@@ -192,7 +191,9 @@ class Kcf final : public Tracker {
       angle_ = rotation_filter_.estimate(frame, centre_, scale_, rotation_filter_.clamp(angle_ + r.prediction * turn_velocity_));
       turn_velocity_ += r.velocity_rate * (std::remainder(angle_ - held_angle_, 2.0 * CV_PI) - turn_velocity_);
       // A turn lost: the angle jumps to where the target looks as first seen (TurnSearch), and the
-      // turn rate starts again from there.
+      // turn rate starts again from there. A hold does not undo the search's running mean: through
+      // a cover it follows the falling similarity, so that the gate does not open as the target
+      // comes out in part (undone, it cost Bag's thirteen copies 0.005 over 16 runs: docs/vision.md).
       const cv::Size2d size{target_size_.width * scale_, target_size_.height * scale_};
       if (const std::optional<double> found = turn_search_.check(frame, centre_, size, angle_)) {
         angle_ = rotation_filter_.clamp(*found);
@@ -226,7 +227,6 @@ class Kcf final : public Tracker {
     velocity_ = held_velocity_;
     turn_velocity_ = held_turn_velocity_;
     log_factors_ = held_log_factors_;  // the colour scale rescue's history without the frame
-    turn_search_.restore(held_search_);
     return box();
   }
   cv::Rect2d do_relocate(const cv::Rect2d& to) override {
@@ -236,7 +236,6 @@ class Kcf final : public Tracker {
       scale_ = held_scale_;
       angle_ = held_angle_;
       log_factors_ = held_log_factors_;
-      turn_search_.restore(held_search_);
     }
     // The tracker's centre is pixel-centre (box()); the size at the same aspect, such that the
     // upright box of the target, turned as it is (box()), has the area of `to`.
@@ -400,7 +399,6 @@ class Kcf final : public Tracker {
   detail::ScaleFilter scale_filter_;
   detail::ScaleFilter rotation_filter_;
   detail::TurnSearch turn_search_;
-  detail::TurnSearch::State held_search_;  // before the last estimate (hold)
   detail::ColorHistogram histogram_;
   cv::Size2d target_size_;  // at init, frame px
   cv::Point2d centre_;      // pixel-centre coordinates

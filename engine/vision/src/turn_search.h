@@ -34,16 +34,6 @@ class TurnSearch {
   [[nodiscard]] std::optional<double> check(const cv::Mat& frame, const cv::Point2d& centre, const cv::Size2d& size,
                                             double angle);
 
-  // The running mean and its count, for a tracker's hold (it undoes the last check's update).
-  struct State {
-    double mean = 0.0;
-    int count = 0;
-  };
-  [[nodiscard]] State state() const { return {mean_, count_}; }
-  void restore(const State& s) {
-    mean_ = s.mean;
-    count_ = s.count;
-  }
   void clear() {
     anchor_.release();
     mean_ = 0.0;
