@@ -34,6 +34,7 @@ class TurnSearch {
   [[nodiscard]] std::optional<double> check(const cv::Mat& frame, const cv::Point2d& centre, const cv::Size2d& size,
                                             double angle);
 
+  // Forgets the first view and the running mean (a tracker's reset; init learns them again).
   void clear() {
     anchor_.release();
     mean_ = 0.0;
