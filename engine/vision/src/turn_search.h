@@ -41,12 +41,11 @@ class TurnSearch {
     count_ = 0;
   }
 
+ private:
   // The similarity of the view at `angle` to the first view: the correlation of their fHOG
   // vectors, in [-1, 1] (0 for a featureless view). After init.
   [[nodiscard]] double similarity(const cv::Mat& frame, const cv::Point2d& centre, const cv::Size2d& size,
                                   double angle);
-
- private:
   // The fHOG vector of the view (model_size_ px, 4 px cells), its mean removed, of unit norm (all
   // zero when flat).
   void describe(const cv::Mat& frame, const cv::Point2d& centre, const cv::Size2d& size, double angle, cv::Mat& out);
