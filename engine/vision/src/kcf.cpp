@@ -123,7 +123,6 @@ class Kcf final : public Tracker {
     if (config_.color_histogram.enabled) histogram_.learn(patch_, target_in_patch(x), 1.0);
     if (config_.scale.enabled) scale_filter_.init(frame, centre_, target_size_, taken_turn());
     if (config_.rotation.enabled) rotation_filter_.init(frame, centre_, target_size_, angle_);
-    turn_search_.clear();
     if (config_.rotation.enabled && turn_search_.enabled()) turn_search_.init(frame, centre_, target_size_, angle_);
   }
 
